@@ -1,0 +1,308 @@
+//! `dogfight`: the command-line front end. Parse -> validate -> build the problem -> run ->
+//! write. Errors are printed as one line naming the field and the reason, with exit code 2
+//! for bad input and 1 for failures while running.
+
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand};
+use dogfight_core::game::THESIS_RUNS;
+use dogfight_core::model::{Model, ModelKind, Standard, Vectogram, ZeroG};
+use dogfight_core::solve::backward::{self, BackwardProblem, BackwardSolution, Record};
+use dogfight_core::{GameParams, TerminalParams};
+use dogfight_io::output;
+use dogfight_io::scenario::{BackwardScenario, Scenario};
+
+#[derive(Parser)]
+#[command(
+    name = "dogfight",
+    version,
+    about = "The three-dimensional two-aircraft pursuit-evasion differential game \
+             (Williamson-Noble, AFIT 1971)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Open-loop minimax trajectory by backward integration from a terminal state.
+    Backward(BackwardArgs),
+    /// The thesis's Runs 1-4 (Appendix C): 10 s backward with every model.
+    Runs(RunsArgs),
+}
+
+#[derive(clap::Args)]
+struct BackwardArgs {
+    /// standard, zero-g or vectogram.
+    #[arg(long)]
+    model: Option<String>,
+    /// Terminal parameters S1,S2,S3,S4,S5,S6,S7 (ft/s and radians, Fig. 2 of the thesis).
+    #[arg(long, allow_hyphen_values = true, value_delimiter = ',', num_args = 1)]
+    terminal: Option<Vec<String>>,
+    /// Seconds of backward integration.
+    #[arg(long, allow_hyphen_values = true)]
+    duration: Option<f64>,
+    /// C_Lmax of both aircraft (default 0.75).
+    #[arg(long, allow_hyphen_values = true)]
+    clmax: Option<f64>,
+    /// Scenario TOML; the flags above override it.
+    #[arg(long)]
+    scenario: Option<PathBuf>,
+    /// Write the path as CSV.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Record the CSV every DT seconds (dense output) instead of at every integrator step.
+    #[arg(long, value_name = "DT", allow_hyphen_values = true)]
+    sample_dt: Option<f64>,
+    /// Print one JSON object to stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(clap::Args)]
+struct RunsArgs {
+    /// Directory for one CSV per run and model, and summary.json.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// C_Lmax of both aircraft (default 0.75).
+    #[arg(long)]
+    clmax: Option<f64>,
+}
+
+/// Bad input: exit code 2.
+#[derive(Debug)]
+struct Usage(String);
+
+impl std::fmt::Display for Usage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Usage {}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                let _ = e.print();
+                return ExitCode::SUCCESS;
+            }
+            let text = e.to_string();
+            let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
+            eprintln!("{first}");
+            return ExitCode::from(2);
+        }
+    };
+    let result = match cli.command {
+        Command::Backward(a) => cmd_backward(a),
+        Command::Runs(a) => cmd_runs(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let msg = format!("{e:#}").replace('\n', " ");
+            eprintln!("error: {msg}");
+            if e.downcast_ref::<Usage>().is_some() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::FAILURE
+            }
+        }
+    }
+}
+
+fn usage(e: impl std::fmt::Display) -> anyhow::Error {
+    anyhow::Error::new(Usage(e.to_string()))
+}
+
+fn cmd_backward(a: BackwardArgs) -> Result<()> {
+    let (mut scenario, name) = match &a.scenario {
+        Some(p) => (
+            Scenario::from_file(p).map_err(usage)?,
+            p.display().to_string(),
+        ),
+        None => (Scenario::default(), "command line".to_string()),
+    };
+    if let Some(m) = a.model {
+        scenario.model = Some(m);
+    }
+    if let Some(t) = a.terminal {
+        let mut s = Vec::with_capacity(t.len());
+        for (i, v) in t.iter().enumerate() {
+            s.push(v.trim().parse::<f64>().map_err(|_| {
+                usage(format!(
+                    "terminal.s{}: '{v}' is not a number (expected --terminal S1,...,S7)",
+                    i + 1
+                ))
+            })?);
+        }
+        scenario.terminal = Some(s);
+    }
+    if let Some(d) = a.duration {
+        scenario.duration = Some(d);
+    }
+    if let Some(c) = a.clmax {
+        for s in [&mut scenario.pursuer, &mut scenario.evader] {
+            s.get_or_insert_with(Default::default).cl_max = Some(c);
+        }
+    }
+    let mut job = scenario.backward(&name).map_err(usage)?;
+    if let Some(dt) = a.sample_dt {
+        job.options.record = Record::Every(dt);
+    }
+    let out = Outputs {
+        csv: a.csv.as_deref(),
+        json: a.json,
+    };
+    match job.model {
+        ModelKind::Standard => {
+            let m = Standard::new(&job.params);
+            run_backward(m, &job, &out)
+        }
+        ModelKind::ZeroG => {
+            let t = job.terminal.terminal_state(job.params.capture_radius);
+            run_backward(ZeroG::from_terminal(&job.params, &t), &job, &out)
+        }
+        ModelKind::Vectogram => {
+            let t = job.terminal.terminal_state(job.params.capture_radius);
+            run_backward(Vectogram::from_terminal(&job.params, &t), &job, &out)
+        }
+    }
+}
+
+struct Outputs<'a> {
+    csv: Option<&'a Path>,
+    json: bool,
+}
+
+fn solve_job<const N: usize, M: Model<N>>(
+    model: M,
+    job: &BackwardScenario,
+) -> Result<(BackwardProblem<M, N>, BackwardSolution<N>)> {
+    let terminal = job.terminal.terminal_state(job.params.capture_radius);
+    let problem = BackwardProblem::new(
+        model,
+        terminal,
+        job.params.capture_radius,
+        job.duration,
+        job.options,
+    )
+    .map_err(usage)?;
+    let sol = backward::solve(&problem);
+    Ok((problem, sol))
+}
+
+fn run_backward<const N: usize, M: Model<N>>(
+    model: M,
+    job: &BackwardScenario,
+    out: &Outputs<'_>,
+) -> Result<()> {
+    let (problem, sol) = solve_job(model, job)?;
+    let model = problem.model();
+    if let Some(path) = out.csv {
+        write_csv(path, model, &sol)?;
+    }
+    if out.json {
+        let v = output::backward_json(model, Some(&job.terminal), &sol);
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        print_summary(M::NAME, &job.terminal, &sol);
+    }
+    Ok(())
+}
+
+fn write_csv<const N: usize, M: Model<N>>(
+    path: &Path,
+    model: &M,
+    sol: &BackwardSolution<N>,
+) -> Result<()> {
+    let file = File::create(path).with_context(|| format!("--csv {}", path.display()))?;
+    output::write_backward_csv(BufWriter::new(file), model, sol)
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
+
+fn print_summary<const N: usize>(model: &str, t: &TerminalParams, sol: &BackwardSolution<N>) {
+    println!(
+        "{model:<10} S = {:?}: {} after {:.4} s backward; max|H| = {:.2e}, H_P drift {:.2e}, \
+         H_E drift {:.2e} ({} steps)",
+        t.to_array(),
+        sol.stop,
+        sol.duration,
+        sol.invariants.hamiltonian_max_abs,
+        sol.invariants.pursuer_hamiltonian_drift,
+        sol.invariants.evader_hamiltonian_drift,
+        sol.stats.n_accepted,
+    );
+}
+
+fn cmd_runs(a: RunsArgs) -> Result<()> {
+    let mut params = GameParams::default();
+    if let Some(c) = a.clmax {
+        params = params.with_cl_max(c);
+    }
+    params.validate().map_err(usage)?;
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir).with_context(|| format!("--out {}", dir.display()))?;
+    }
+    let mut summary = Vec::new();
+    for (i, s) in THESIS_RUNS.iter().enumerate() {
+        let terminal = TerminalParams::new(*s);
+        for kind in ModelKind::ALL {
+            let job = BackwardScenario {
+                model: kind,
+                params,
+                terminal,
+                duration: 10.0,
+                options: Default::default(),
+            };
+            let t = terminal.terminal_state(params.capture_radius);
+            let csv = a
+                .out
+                .as_ref()
+                .map(|d| d.join(format!("run{}_{}.csv", i + 1, kind.name())));
+            let v = match kind {
+                ModelKind::Standard => runs_one(Standard::new(&params), &job, csv.as_deref())?,
+                ModelKind::ZeroG => {
+                    runs_one(ZeroG::from_terminal(&params, &t), &job, csv.as_deref())?
+                }
+                ModelKind::Vectogram => {
+                    runs_one(Vectogram::from_terminal(&params, &t), &job, csv.as_deref())?
+                }
+            };
+            summary.push(serde_json::json!({ "run": i + 1, "result": v }));
+        }
+    }
+    if let Some(dir) = &a.out {
+        let path = dir.join("summary.json");
+        let mut f = File::create(&path).with_context(|| path.display().to_string())?;
+        writeln!(f, "{}", serde_json::to_string_pretty(&summary)?)?;
+        eprintln!("wrote {} CSV files and {}", summary.len(), path.display());
+    }
+    Ok(())
+}
+
+fn runs_one<const N: usize, M: Model<N>>(
+    model: M,
+    job: &BackwardScenario,
+    csv: Option<&Path>,
+) -> Result<serde_json::Value> {
+    let (problem, sol) = solve_job(model, job)?;
+    if let Some(path) = csv {
+        write_csv(path, problem.model(), &sol)?;
+    }
+    print_summary(M::NAME, &job.terminal, &sol);
+    Ok(output::backward_json(
+        problem.model(),
+        Some(&job.terminal),
+        &sol,
+    ))
+}

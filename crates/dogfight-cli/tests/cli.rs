@@ -1,0 +1,304 @@
+//! The command line itself: the JSON contract, scenario files, and bad input (one-line error
+//! naming the field, non-zero exit, no panic).
+
+use std::process::{Command, Output};
+
+fn dogfight(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_dogfight"))
+        .args(args)
+        .output()
+        .expect("run dogfight")
+}
+
+const RUN2: &str = "1200,.001,.001,.001,1100,.1,.1";
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Asserts a clean failure: exit code 2, exactly one line on stderr containing `needle`, no
+/// panic message.
+fn assert_bad_input(args: &[&str], needle: &str) {
+    let o = dogfight(args);
+    let err = stderr(&o);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{args:?}: exit {:?}, stderr {err}",
+        o.status
+    );
+    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {err}"
+    );
+    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
+    assert!(o.stdout.is_empty(), "{args:?}: printed to stdout on error");
+}
+
+#[test]
+fn backward_json_contract() {
+    let o = dogfight(&[
+        "backward",
+        "--model",
+        "standard",
+        "--terminal",
+        RUN2,
+        "--duration",
+        "10",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("one JSON object");
+    assert_eq!(v["model"], "standard");
+    assert_eq!(v["stop"], "completed");
+    assert!((v["duration"].as_f64().unwrap() - 10.0).abs() < 1e-12);
+    for who in ["pursuer", "evader"] {
+        let a = &v["start"][who];
+        for k in ["x", "y", "z", "vx", "vy", "vz", "v", "gamma", "chi"] {
+            assert!(a[k].as_f64().unwrap().is_finite(), "start.{who}.{k}");
+        }
+        let speed = (a["vx"].as_f64().unwrap().powi(2)
+            + a["vy"].as_f64().unwrap().powi(2)
+            + a["vz"].as_f64().unwrap().powi(2))
+        .sqrt();
+        assert!((speed - a["v"].as_f64().unwrap()).abs() < 1e-9 * speed);
+    }
+    // 10 s before capture the pursuer is well behind its terminal point (x < 0).
+    assert!(v["start"]["pursuer"]["x"].as_f64().unwrap() < -5000.0);
+    let inv = &v["invariants"];
+    assert!(inv["hamiltonian_max_abs"].as_f64().unwrap() <= 1e-8);
+    assert!(inv["pursuer_hamiltonian_drift"].as_f64().unwrap() <= 1e-8);
+    assert!(inv["evader_hamiltonian_drift"].as_f64().unwrap() <= 1e-8);
+}
+
+#[test]
+fn scenario_file_and_flag_override() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("s.toml");
+    std::fs::write(
+        &path,
+        "model = \"zero-g\"\nduration = 4.0\nterminal = [1200, 0.1, 0.1, 0.1, 1100, -0.1, -0.1]\n\
+         [evader]\ncl_max = 0.7\n[integrator]\nrtol = 1e-9\n",
+    )
+    .unwrap();
+    let p = path.to_str().unwrap();
+    let o = dogfight(&["backward", "--scenario", p, "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["model"], "zero-g");
+    assert!((v["duration"].as_f64().unwrap() - 4.0).abs() < 1e-12);
+    // The flag wins over the file.
+    let o = dogfight(&[
+        "backward",
+        "--scenario",
+        p,
+        "--duration",
+        "2",
+        "--model",
+        "vectogram",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["model"], "vectogram");
+    assert!((v["duration"].as_f64().unwrap() - 2.0).abs() < 1e-12);
+}
+
+#[test]
+fn csv_output_has_header_and_rows() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("p.csv");
+    let o = dogfight(&[
+        "backward",
+        "--model",
+        "vectogram",
+        "--terminal",
+        RUN2,
+        "--duration",
+        "3",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--sample-dt",
+        "0.5",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    for col in [
+        "t",
+        "p_x",
+        "e_vz",
+        "p_lambda_vx",
+        "p_l1",
+        "e_l3",
+        "h",
+        "h_p",
+        "h_e",
+    ] {
+        assert!(header.contains(&col), "missing column {col}");
+    }
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    // t = 0, -0.5, ..., -3.0
+    assert_eq!(rows.len(), 7);
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r.len(), header.len());
+        assert!(
+            (r[0] + 0.5 * k as f64).abs() < 1e-12,
+            "row {k}: t = {}",
+            r[0]
+        );
+    }
+}
+
+#[test]
+fn bad_input_gives_one_line_errors() {
+    let base = ["backward", "--model", "standard", "--duration", "10"];
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        let mut v: Vec<&'static str> = base.to_vec();
+        v.extend_from_slice(extra);
+        v
+    };
+    assert_bad_input(
+        &with(&["--terminal", "1200,nan,.001,.001,1100,.1,.1"]),
+        "terminal.s2",
+    );
+    assert_bad_input(
+        &with(&["--terminal", "1200,inf,.001,.001,1100,.1,.1"]),
+        "terminal.s2",
+    );
+    assert_bad_input(
+        &with(&["--terminal", "-1200,.001,.001,.001,1100,.1,.1"]),
+        "terminal.s1",
+    );
+    assert_bad_input(
+        &with(&["--terminal", "1200,.001,.001,.001,0,.1,.1"]),
+        "terminal.s5",
+    );
+    assert_bad_input(
+        &with(&["--terminal", "1200,1.5708,.001,.001,1100,.1,.1"]),
+        "terminal.s2",
+    );
+    assert_bad_input(
+        &with(&["--terminal", "1200,.001,.001,.001,1100,.1"]),
+        "seven numbers",
+    );
+    assert_bad_input(
+        &with(&["--terminal", "1200,abc,.001,.001,1100,.1,.1"]),
+        "terminal.s2",
+    );
+    // Not closing: the evader is faster and flies straight away.
+    assert_bad_input(
+        &with(&["--terminal", "1000,0,.001,0,1100,0,0"]),
+        "usable part",
+    );
+    assert_bad_input(&with(&["--terminal", RUN2, "--clmax", "-1"]), "cl_max");
+    assert_bad_input(
+        &[
+            "backward",
+            "--model",
+            "warp",
+            "--terminal",
+            RUN2,
+            "--duration",
+            "1",
+        ],
+        "unknown model",
+    );
+    assert_bad_input(
+        &[
+            "backward",
+            "--model",
+            "standard",
+            "--terminal",
+            RUN2,
+            "--duration",
+            "nan",
+        ],
+        "duration",
+    );
+    assert_bad_input(
+        &[
+            "backward",
+            "--model",
+            "standard",
+            "--terminal",
+            RUN2,
+            "--duration",
+            "-3",
+        ],
+        "duration",
+    );
+    assert_bad_input(
+        &["backward", "--model", "standard", "--duration", "1"],
+        "terminal",
+    );
+    assert_bad_input(&["backward", "--frobnicate"], "frobnicate");
+}
+
+#[test]
+fn bad_scenario_files_give_one_line_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        ("malformed.toml", "model = \"standard\"\nduration = [", "malformed.toml"),
+        ("unknown.toml", "model = \"standard\"\nspeed_of_light = 1\n", "speed_of_light"),
+        ("unknown_nested.toml", "[pursuer]\nthrust = 3\n", "thrust"),
+        (
+            "nan.toml",
+            "model = \"standard\"\nduration = 10\nterminal = [1200, nan, 0.001, 0.001, 1100, 0.1, 0.1]\n",
+            "terminal.s2",
+        ),
+        (
+            "inf.toml",
+            "model = \"standard\"\nduration = 10\nterminal = [1200, 0.001, 0.001, 0.001, 1100, 0.1, 0.1]\n[game]\ng = inf\n",
+            "g:",
+        ),
+        (
+            "type.toml",
+            "model = \"standard\"\nduration = \"ten\"\n",
+            "duration",
+        ),
+        (
+            "radius.toml",
+            "model = \"standard\"\nduration = 10\nterminal = [1200, 0.001, 0.001, 0.001, 1100, 0.1, 0.1]\n[game]\ncapture_radius = 0\n",
+            "capture_radius",
+        ),
+        (
+            "gamma.toml",
+            "model = \"standard\"\nduration = 10\nterminal = [1200, 0.001, 0.001, 0.001, 1100, 0.1, 0.1]\n[limits]\nmax_abs_gamma_deg = 95\n",
+            "max_abs_gamma",
+        ),
+    ];
+    for (name, text, needle) in cases {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        assert_bad_input(
+            &["backward", "--scenario", path.to_str().unwrap(), "--json"],
+            needle,
+        );
+    }
+    assert_bad_input(
+        &["backward", "--scenario", "/nonexistent/dir/x.toml"],
+        "/nonexistent/dir/x.toml",
+    );
+}
+
+#[test]
+fn runs_command_covers_all_thesis_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = dogfight(&["runs", "--out", dir.path().to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(s.as_array().unwrap().len(), 12);
+    for run in 1..=4 {
+        for model in ["standard", "zero-g", "vectogram"] {
+            assert!(dir.path().join(format!("run{run}_{model}.csv")).exists());
+        }
+    }
+}

@@ -1,0 +1,89 @@
+//! Errors of the numerical core. Every variant names what is wrong and why, so that the
+//! command line can print it as one line.
+
+use crate::ode::OdeError;
+use crate::Player;
+
+/// Why a problem could not be set up or solved.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// A number or setting is out of its admissible range.
+    #[error("{field}: {reason}")]
+    InvalidField {
+        /// Dotted path of the offending field, e.g. `pursuer.cl_max` or `terminal.s2`.
+        field: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// The terminal state is not on the usable part of the capture sphere (Eqs 4-94..4-97):
+    /// the pursuer is not closing on the evader.
+    #[error(
+        "terminal: not on the usable part of the capture sphere: range rate {range_rate} ft/s \
+         is not negative (the pursuer must be closing at capture, Eq. 4-94)"
+    )]
+    NotClosing {
+        /// dr/dt at t_f in ft/s (>= 0 here).
+        range_rate: f64,
+    },
+    /// The controls at t_f are still 0/0 after the first-order limit (Eqs 4-98..4-101): the
+    /// game terminates on a singular arc (e.g. an exact tail chase, S2 = S3 = S4 = S6 = S7 = 0).
+    #[error(
+        "terminal: the {player} controls are singular at t_f (the first-order limit of Eqs \
+         4-98..4-101 is 0/0, e.g. an exact tail chase); perturb the terminal parameters"
+    )]
+    SingularTerminal {
+        /// Whose controls are undefined.
+        player: Player,
+    },
+    /// The integrator failed.
+    #[error("integrator: {0}")]
+    Ode(#[from] OdeError),
+}
+
+impl Error {
+    /// Shorthand for [`Error::InvalidField`].
+    pub fn field(field: impl Into<String>, reason: impl Into<String>) -> Self {
+        Error::InvalidField {
+            field: field.into(),
+            reason: reason.into(),
+        }
+    }
+}
+
+/// Checks that `value` is finite.
+pub(crate) fn finite(field: &str, value: f64) -> Result<f64, Error> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::field(
+            field,
+            format!("must be a finite number, got {value}"),
+        ))
+    }
+}
+
+/// Checks that `value` is finite and > 0.
+pub(crate) fn positive(field: &str, value: f64) -> Result<f64, Error> {
+    finite(field, value)?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::field(
+            field,
+            format!("must be positive, got {value}"),
+        ))
+    }
+}
+
+/// Checks that `value` is finite and >= 0.
+pub(crate) fn non_negative(field: &str, value: f64) -> Result<f64, Error> {
+    finite(field, value)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::field(
+            field,
+            format!("must not be negative, got {value}"),
+        ))
+    }
+}

@@ -1,0 +1,220 @@
+//! The game apart from the aircraft models (Ch. II and IV): the capture sphere, the terminal
+//! parameters S1..S7, the transversality conditions and the usable part.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{finite, positive, Error};
+use crate::model::{dot3, Flight};
+use crate::Player;
+
+/// The seven terminal parameters of Fig. 2 (Eqs 4-82..4-93). The frame has its origin at the
+/// pursuer's terminal position, z up, and the x axis turned so that the pursuer's terminal
+/// heading is 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TerminalParams {
+    /// S1: the pursuer's terminal speed V_P(t_f), ft/s (Eq. 4-85).
+    pub s1: f64,
+    /// S2: the pursuer's terminal flight-path angle gamma_P(t_f), rad (Eq. 4-86).
+    pub s2: f64,
+    /// S3: elevation of the evader seen from the pursuer at t_f, rad (Eqs 4-88..4-90).
+    pub s3: f64,
+    /// S4: azimuth of the evader seen from the pursuer at t_f, rad (Eqs 4-88, 4-89).
+    pub s4: f64,
+    /// S5: the evader's terminal speed V_E(t_f), ft/s (Eq. 4-91).
+    pub s5: f64,
+    /// S6: the evader's terminal flight-path angle gamma_E(t_f), rad (Eq. 4-92).
+    pub s6: f64,
+    /// S7: the evader's terminal heading chi_E(t_f), rad (Eq. 4-93, read as chi_E = S7).
+    pub s7: f64,
+}
+
+impl TerminalParams {
+    /// From `[S1, .., S7]`.
+    pub fn new(s: [f64; 7]) -> Self {
+        TerminalParams {
+            s1: s[0],
+            s2: s[1],
+            s3: s[2],
+            s4: s[3],
+            s5: s[4],
+            s6: s[5],
+            s7: s[6],
+        }
+    }
+
+    /// `[S1, .., S7]`.
+    pub fn to_array(&self) -> [f64; 7] {
+        [
+            self.s1, self.s2, self.s3, self.s4, self.s5, self.s6, self.s7,
+        ]
+    }
+
+    /// Checks that the parameters describe a regular terminal state: all finite, speeds
+    /// positive, flight-path angles inside (-90, 90) degrees. Closing is checked separately by
+    /// [`TerminalState::check_usable`].
+    pub fn validate(&self) -> Result<(), Error> {
+        for (i, v) in self.to_array().iter().enumerate() {
+            finite(&format!("terminal.s{}", i + 1), *v)?;
+        }
+        positive("terminal.s1", self.s1)?;
+        positive("terminal.s5", self.s5)?;
+        for (name, g) in [("terminal.s2", self.s2), ("terminal.s6", self.s6)] {
+            if g.abs() >= core::f64::consts::FRAC_PI_2 {
+                return Err(Error::field(
+                    name,
+                    format!(
+                        "a flight-path angle must be inside (-90, 90) degrees (vertical flight is \
+                         singular), got {g} rad"
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The terminal state on the capture sphere of radius `r` (Eqs 4-82..4-93).
+    pub fn terminal_state(&self, r: f64) -> TerminalState {
+        let (s3s, s3c) = self.s3.sin_cos();
+        let (s4s, s4c) = self.s4.sin_cos();
+        TerminalState {
+            pursuer: Flight {
+                pos: [0.0, 0.0, 0.0],
+                speed: self.s1,
+                gamma: self.s2,
+                chi: 0.0,
+            },
+            evader: Flight {
+                pos: [r * s3c * s4c, r * s3c * s4s, r * s3s],
+                speed: self.s5,
+                gamma: self.s6,
+                chi: self.s7,
+            },
+        }
+    }
+
+    /// Margin of the usable part, S1 [sin S2 sin S3 + cos S2 cos S3 cos S4] -
+    /// S5 [sin S3 sin S6 + cos S3 cos S6 cos(S7 - S4)] = -dr/dt at t_f; its zero set is the
+    /// boundary of the usable part (Eq. 4-97), and it must be positive for capture.
+    pub fn closing_speed(&self) -> f64 {
+        let p = self.s2.sin() * self.s3.sin() + self.s2.cos() * self.s3.cos() * self.s4.cos();
+        let e = self.s3.sin() * self.s6.sin()
+            + self.s3.cos() * self.s6.cos() * (self.s7 - self.s4).cos();
+        self.s1 * p - self.s5 * e
+    }
+}
+
+/// Both aircraft's flight conditions at t_f, in any frame (z up).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TerminalState {
+    /// The pursuer at t_f.
+    pub pursuer: Flight,
+    /// The evader at t_f.
+    pub evader: Flight,
+}
+
+impl TerminalState {
+    /// The flight condition of `who`.
+    pub fn flight(&self, who: Player) -> &Flight {
+        match who {
+            Player::Pursuer => &self.pursuer,
+            Player::Evader => &self.evader,
+        }
+    }
+
+    /// r = r_E - r_P (Eq. 6-73).
+    pub fn relative_position(&self) -> [f64; 3] {
+        sub(&self.evader.pos, &self.pursuer.pos)
+    }
+
+    /// v = v_E - v_P (Eq. 6-74).
+    pub fn relative_velocity(&self) -> [f64; 3] {
+        sub(&self.evader.velocity(), &self.pursuer.velocity())
+    }
+
+    /// |r_E - r_P|.
+    pub fn range(&self) -> f64 {
+        let r = self.relative_position();
+        dot3(&r, &r).sqrt()
+    }
+
+    /// dr/dt = (r . v) / |r| (Eq. 6-75); independent of the controls (Ch. IV).
+    pub fn range_rate(&self) -> f64 {
+        dot3(&self.relative_position(), &self.relative_velocity()) / self.range()
+    }
+
+    /// Checks that the state lies on the capture sphere |r| = R to 1e-9 relative (Eq. 2-13).
+    pub fn check_on_sphere(&self, capture_radius: f64) -> Result<(), Error> {
+        positive("capture_radius", capture_radius)?;
+        let range = self.range();
+        if !range.is_finite() || (range - capture_radius).abs() > 1e-9 * capture_radius {
+            return Err(Error::field(
+                "terminal",
+                format!(
+                    "the terminal range must equal the capture radius {capture_radius} ft, got \
+                     {range} ft"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The usable part (Eqs 4-94..4-97): dr/dt < 0 at t_f.
+    pub fn check_usable(&self) -> Result<(), Error> {
+        let range_rate = self.range_rate();
+        if range_rate.is_nan() || range_rate >= 0.0 {
+            return Err(Error::NotClosing { range_rate });
+        }
+        Ok(())
+    }
+
+    /// The transversality conditions for the position costates (Eqs 4-58..4-60, 4-69):
+    /// lambda_rP(t_f) = 2 nu (r_P - r_E) = -lambda_rE(t_f), with 2 nu = -1 / (r . v) chosen so
+    /// that H(t_f) = 0 (Eq. 4-57). Returns `[lambda_rP, lambda_rE]`; the other costates vanish
+    /// at t_f (Eqs 4-61..4-63). Requires a closing state (`r . v < 0`, so nu > 0).
+    pub fn position_costates(&self) -> Result<[[f64; 3]; 2], Error> {
+        self.check_usable()?;
+        let r = self.relative_position();
+        let two_nu = -1.0 / dot3(&r, &self.relative_velocity());
+        let lp = [-two_nu * r[0], -two_nu * r[1], -two_nu * r[2]];
+        Ok([lp, [-lp[0], -lp[1], -lp[2]]])
+    }
+
+    /// The same state seen in a frame turned by `angle` about the vertical and then shifted
+    /// by `shift` (the game's symmetries).
+    pub fn rotated_translated(&self, angle: f64, shift: [f64; 3]) -> TerminalState {
+        let f = |a: &Flight| {
+            let p = rotate_z(&a.pos, angle);
+            Flight {
+                pos: [p[0] + shift[0], p[1] + shift[1], p[2] + shift[2]],
+                speed: a.speed,
+                gamma: a.gamma,
+                chi: a.chi + angle,
+            }
+        };
+        TerminalState {
+            pursuer: f(&self.pursuer),
+            evader: f(&self.evader),
+        }
+    }
+}
+
+/// a - b.
+#[inline]
+pub(crate) fn sub(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// Rotation of `p` by `angle` about the z axis.
+pub fn rotate_z(p: &[f64; 3], angle: f64) -> [f64; 3] {
+    let (s, c) = angle.sin_cos();
+    [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
+}
+
+/// The four terminal states of the thesis's Runs 1-4 (Appendix C), as `[S1, .., S7]`.
+pub const THESIS_RUNS: [[f64; 7]; 4] = [
+    [1200.0, 0.001, 0.001, 0.001, 1100.0, -0.001, -0.001],
+    [1200.0, 0.001, 0.001, 0.001, 1100.0, 0.1, 0.1],
+    [1200.0, 0.1, 0.1, 0.1, 1100.0, -0.1, -0.1],
+    [900.0, 0.1, 0.1, 0.1, 700.0, -0.1, -0.1],
+];

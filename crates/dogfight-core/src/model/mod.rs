@@ -1,0 +1,298 @@
+//! The three point-mass models of the thesis (Ch. III), behind one trait.
+//!
+//! The players' dynamics are uncoupled, so a model describes ONE aircraft: its state
+//! `[f64; N]`, its dynamics, its part H_P or H_E of the Hamiltonian (Appendix A), the costate
+//! equations of that part, and the player's optimal control (the pursuer minimises H, the
+//! evader maximises it). The full Hamiltonian is H = 1 + H_P + H_E (Eqs 4-19, 5-17, 6-19).
+//!
+//! Every model's state starts with the position x, y, z (ft), so the position costates, which
+//! are constant in all three models, sit in components 0..3.
+
+pub mod standard;
+pub mod vectogram;
+pub mod zero_g;
+
+pub use standard::Standard;
+pub use vectogram::Vectogram;
+pub use zero_g::ZeroG;
+
+use crate::Player;
+
+/// Position and velocity of one aircraft in the flat-earth inertial frame (ft, ft/s).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Kinematics {
+    /// x, y, z in ft (z up).
+    pub pos: [f64; 3],
+    /// Velocity components in ft/s.
+    pub vel: [f64; 3],
+}
+
+/// An aircraft's flight condition in the thesis's variables (Fig. 1): position, speed V,
+/// flight-path angle gamma and heading chi. This is the model-independent way to give a state.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Flight {
+    /// x, y, z in ft.
+    pub pos: [f64; 3],
+    /// Speed V in ft/s.
+    pub speed: f64,
+    /// Flight-path angle gamma in rad (positive climbing).
+    pub gamma: f64,
+    /// Heading chi in rad, from the x axis towards the y axis.
+    pub chi: f64,
+}
+
+impl Flight {
+    /// The velocity vector V (cos g cos c, cos g sin c, sin g) (Eqs 3-1..3-3).
+    pub fn velocity(&self) -> [f64; 3] {
+        velocity(self.speed, self.gamma, self.chi)
+    }
+
+    /// Position and velocity.
+    pub fn kinematics(&self) -> Kinematics {
+        Kinematics {
+            pos: self.pos,
+            vel: self.velocity(),
+        }
+    }
+
+    /// The flight condition of a position and velocity. At zero speed gamma and chi are 0.
+    pub fn from_kinematics(k: &Kinematics) -> Flight {
+        let [vx, vy, vz] = k.vel;
+        let horizontal = vx.hypot(vy);
+        Flight {
+            pos: k.pos,
+            speed: horizontal.hypot(vz),
+            gamma: vz.atan2(horizontal),
+            chi: vy.atan2(vx),
+        }
+    }
+}
+
+/// Velocity vector of speed `v` at flight-path angle `gamma` and heading `chi`.
+#[inline]
+pub fn velocity(v: f64, gamma: f64, chi: f64) -> [f64; 3] {
+    let (sg, cg) = gamma.sin_cos();
+    let (sc, cc) = chi.sin_cos();
+    [v * cg * cc, v * cg * sc, v * sg]
+}
+
+/// A player's control, in a form common to all models (for output and strategies).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Control {
+    /// Lift coefficient C_L (signed, |C_L| <= C_Lmax) and bank angle mu in [-pi/2, pi/2].
+    Lift {
+        /// Lift coefficient.
+        cl: f64,
+        /// Bank angle in rad.
+        mu: f64,
+    },
+    /// Direction cosines (l1, l2, l3) of the vectogram force (Eqs 6-14, 6-15).
+    Direction([f64; 3]),
+}
+
+/// Lift coefficient and bank angle (standard and zero-g models).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Lift {
+    /// C_L, signed.
+    pub cl: f64,
+    /// mu in [-pi/2, pi/2].
+    pub mu: f64,
+}
+
+impl From<Lift> for Control {
+    fn from(u: Lift) -> Control {
+        Control::Lift { cl: u.cl, mu: u.mu }
+    }
+}
+
+/// Unit force direction (vectogram model).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Direction(pub [f64; 3]);
+
+impl From<Direction> for Control {
+    fn from(u: Direction) -> Control {
+        Control::Direction(u.0)
+    }
+}
+
+/// One aircraft model of the thesis. `N` is the dimension of one player's state.
+pub trait Model<const N: usize>: Clone + Send + Sync {
+    /// The control of one player.
+    type Control: Copy + core::fmt::Debug + Default + Into<Control> + Send + Sync;
+
+    /// Short name as used on the command line.
+    const NAME: &'static str;
+    /// Names of the state components, in order.
+    const STATE_NAMES: [&'static str; N];
+
+    /// State rate f(x, u) of `who` (the state equations of the model).
+    fn dynamics(&self, who: Player, x: &[f64; N], u: &Self::Control) -> [f64; N];
+
+    /// The player's part of the Hamiltonian, H_P = lambda_P . f_P or H_E = lambda_E . f_E
+    /// (Appendix A, Eq. A-5). H = 1 + H_P + H_E.
+    fn hamiltonian(&self, who: Player, x: &[f64; N], lam: &[f64; N], u: &Self::Control) -> f64 {
+        let f = self.dynamics(who, x, u);
+        f.iter().zip(lam).map(|(a, b)| a * b).sum()
+    }
+
+    /// Costate rate d(lambda)/dt = -dH/dx at fixed control (Eq. 2-8).
+    fn costate_rate(
+        &self,
+        who: Player,
+        x: &[f64; N],
+        lam: &[f64; N],
+        u: &Self::Control,
+    ) -> [f64; N];
+
+    /// The control that minimises (pursuer) or maximises (evader) H given the costates, or
+    /// `None` where the costates that multiply the controls give no information (0/0).
+    fn optimal_control(&self, who: Player, x: &[f64; N], lam: &[f64; N]) -> Option<Self::Control>;
+
+    /// Position and velocity of the aircraft.
+    fn kinematics(&self, who: Player, x: &[f64; N]) -> Kinematics;
+
+    /// The flight condition (position, V, gamma, chi) of the aircraft.
+    fn flight(&self, who: Player, x: &[f64; N]) -> Flight {
+        Flight::from_kinematics(&self.kinematics(who, x))
+    }
+
+    /// Whether the model is singular in vertical flight (|gamma| = 90 deg: Eqs 3-19, 3-24
+    /// divide by cos gamma) and at zero speed (Eq. 3-18 divides by V).
+    const SINGULAR_AT_VERTICAL_AND_REST: bool = true;
+
+    /// The state of a flight condition. Errors name the field (`{prefix}.speed`, ...) when
+    /// the condition is outside the model's domain (non-finite, V <= 0, |gamma| >= 90 deg, or
+    /// a speed that differs from a fixed-speed model's).
+    fn state(&self, who: Player, flight: &Flight, prefix: &str) -> Result<[f64; N], crate::Error>;
+
+    /// Indices of the costates that multiply the controls (V, gamma, chi or the velocity
+    /// costates). They vanish at t_f (Eqs 4-61..4-63, 5-40..5-41, 6-50..6-52).
+    fn control_costates(&self) -> core::ops::Range<usize> {
+        3..N
+    }
+
+    /// The optimal control, with the 0/0 at t_f resolved by its limit: where the control
+    /// costates all vanish, they are replaced by their first-order behaviour in backward time,
+    /// lambda(t_f - s) ~ -s dlambda/dt(t_f) (L'Hospital, Eqs 4-98..4-101, 5-76..5-79).
+    /// The control is homogeneous of degree zero in those costates, so the factor s drops.
+    /// Returns `None` when even the limit is 0/0 (a singular terminal state).
+    fn optimal_control_limit(
+        &self,
+        who: Player,
+        x: &[f64; N],
+        lam: &[f64; N],
+    ) -> Option<Self::Control> {
+        let range = self.control_costates();
+        if lam[range.clone()].iter().any(|&l| l != 0.0) {
+            return self.optimal_control(who, x, lam);
+        }
+        // With the control costates zero, their rates do not depend on the control.
+        let rate = self.costate_rate(who, x, lam, &Self::Control::default());
+        let mut eff = *lam;
+        for i in range {
+            eff[i] = -rate[i];
+        }
+        self.optimal_control(who, x, &eff)
+    }
+}
+
+/// Dot product.
+#[inline]
+pub(crate) fn dot3(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Turns a unit lift direction `d` = (component in the vertical plane, component to the
+/// side) and a magnitude `c >= 0` into a signed C_L and a bank angle mu in [-pi/2, pi/2]
+/// (the thesis's convention, Eqs 4-17, 4-18: inverted lift is negative C_L).
+#[inline]
+pub(crate) fn lift_from_direction(c: f64, d: [f64; 2]) -> Lift {
+    if d[0] >= 0.0 {
+        Lift {
+            cl: c,
+            mu: d[1].atan2(d[0]),
+        }
+    } else {
+        Lift {
+            cl: -c,
+            mu: (-d[1]).atan2(-d[0]),
+        }
+    }
+}
+
+/// Checks a flight condition for the models that use V, gamma and chi.
+pub(crate) fn check_flight(
+    flight: &Flight,
+    prefix: &str,
+    need_speed: bool,
+) -> Result<(), crate::Error> {
+    use crate::error::{finite, positive};
+    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+        finite(&format!("{prefix}.{axis}"), flight.pos[i])?;
+    }
+    if need_speed {
+        positive(&format!("{prefix}.speed"), flight.speed)?;
+    } else {
+        finite(&format!("{prefix}.speed"), flight.speed)?;
+    }
+    finite(&format!("{prefix}.gamma"), flight.gamma)?;
+    finite(&format!("{prefix}.chi"), flight.chi)?;
+    if flight.gamma.abs() >= core::f64::consts::FRAC_PI_2 {
+        return Err(crate::Error::field(
+            format!("{prefix}.gamma"),
+            format!(
+                "|gamma| must be below 90 degrees (vertical flight is singular: chi is undefined \
+                 and Eq. 3-19 divides by cos gamma), got {} deg",
+                flight.gamma.to_degrees()
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The three models, by name (for the command line and scenario files).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModelKind {
+    /// [`Standard`].
+    Standard,
+    /// [`ZeroG`].
+    ZeroG,
+    /// [`Vectogram`].
+    Vectogram,
+}
+
+impl ModelKind {
+    /// All models.
+    pub const ALL: [ModelKind; 3] = [ModelKind::Standard, ModelKind::ZeroG, ModelKind::Vectogram];
+
+    /// The command-line name: `standard`, `zero-g`, `vectogram`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelKind::Standard => Standard::NAME,
+            ModelKind::ZeroG => ZeroG::NAME,
+            ModelKind::Vectogram => Vectogram::NAME,
+        }
+    }
+}
+
+impl core::fmt::Display for ModelKind {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl core::str::FromStr for ModelKind {
+    type Err = crate::Error;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "standard" => Ok(ModelKind::Standard),
+            "zero-g" | "zero_g" => Ok(ModelKind::ZeroG),
+            "vectogram" => Ok(ModelKind::Vectogram),
+            other => Err(crate::Error::field(
+                "model",
+                format!("unknown model '{other}' (expected standard, zero-g or vectogram)"),
+            )),
+        }
+    }
+}

@@ -1,0 +1,130 @@
+//! The standard model (Ch. III, Eqs 3-14..3-19; Ch. IV): point mass with constant thrust,
+//! parabolic drag polar and flat-earth gravity. State per aircraft
+//! `[x, y, z, V, gamma, chi]`; controls C_L (signed, |C_L| <= C_Lmax) and bank mu in
+//! [-pi/2, pi/2].
+
+use super::{check_flight, lift_from_direction, velocity, Flight, Kinematics, Lift, Model};
+use crate::params::{Aircraft, GameParams};
+use crate::Player;
+
+/// The standard model with both aircraft's constants and g.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Standard {
+    /// Acceleration of gravity, ft/s^2.
+    pub g: f64,
+    /// Constants of the pursuer and the evader.
+    pub aircraft: [Aircraft; 2],
+}
+
+impl Standard {
+    /// The model for the given game parameters.
+    pub fn new(params: &GameParams) -> Self {
+        Standard {
+            g: params.g,
+            aircraft: [params.pursuer, params.evader],
+        }
+    }
+
+    #[inline]
+    fn ac(&self, who: Player) -> &Aircraft {
+        &self.aircraft[who.index()]
+    }
+}
+
+impl Model<6> for Standard {
+    type Control = Lift;
+    const NAME: &'static str = "standard";
+    const STATE_NAMES: [&'static str; 6] = ["x", "y", "z", "v", "gamma", "chi"];
+
+    /// Eqs (3-14)..(3-19).
+    #[inline]
+    fn dynamics(&self, who: Player, x: &[f64; 6], u: &Lift) -> [f64; 6] {
+        let a = self.ac(who);
+        let (v, gamma, chi) = (x[3], x[4], x[5]);
+        let (sg, cg) = gamma.sin_cos();
+        let (sc, cc) = chi.sin_cos();
+        let (sm, cm) = u.mu.sin_cos();
+        let lift = a.k_d * v * u.cl;
+        [
+            v * cg * cc,
+            v * cg * sc,
+            v * sg,
+            a.k_t - a.k_d * (a.k_0 + a.k_i * u.cl * u.cl) * v * v - self.g * sg,
+            lift * cm - self.g * cg / v,
+            lift * sm / cg,
+        ]
+    }
+
+    /// Eqs (4-45)..(4-50) (with the misprints of (4-48) corrected: the g cos gamma / V^2 and
+    /// C_L cos mu terms carry lambda_gamma). Derived afresh from H_P = lambda . f.
+    #[inline]
+    fn costate_rate(&self, who: Player, x: &[f64; 6], l: &[f64; 6], u: &Lift) -> [f64; 6] {
+        let a = self.ac(who);
+        let g = self.g;
+        let (v, gamma, chi) = (x[3], x[4], x[5]);
+        let (sg, cg) = gamma.sin_cos();
+        let (sc, cc) = chi.sin_cos();
+        let (sm, cm) = u.mu.sin_cos();
+        let (lx, ly, lz, lv, lg, lc) = (l[0], l[1], l[2], l[3], l[4], l[5]);
+        let cd = a.k_0 + a.k_i * u.cl * u.cl;
+        let lam_v = -(lx * cg * cc + ly * cg * sc + lz * sg - 2.0 * lv * a.k_d * cd * v
+            + lg * (a.k_d * u.cl * cm + g * cg / (v * v))
+            + lc * a.k_d * u.cl * sm / cg);
+        let lam_gamma = lx * v * sg * cc + ly * v * sg * sc - lz * v * cg + lv * g * cg
+            - lg * g * sg / v
+            - lc * a.k_d * v * u.cl * sm * sg / (cg * cg);
+        let lam_chi = lx * v * cg * sc - ly * v * cg * cc;
+        [0.0, 0.0, 0.0, lam_v, lam_gamma, lam_chi]
+    }
+
+    /// Eqs (4-24)..(4-31) and (4-36)..(4-41), in the equivalent form: the lift vector
+    /// w = C_L (cos mu, sin mu) ranges over the disk |w| <= C_Lmax, and the control part of
+    /// H_P is -lambda_V k_D k_I V^2 |w|^2 + k_D V (lambda_gamma, lambda_chi / cos gamma) . w.
+    /// Its direction is -(a, b)/|(a, b)| for the pursuer and +(a, b)/|(a, b)| for the evader;
+    /// its magnitude is the interior stationary point |(a, b)| / (2 |lambda_V| k_I V) when H
+    /// is convex (pursuer, lambda_V < 0) or concave (evader, lambda_V > 0) in |w|, clipped to
+    /// C_Lmax, and C_Lmax otherwise.
+    #[inline]
+    fn optimal_control(&self, who: Player, x: &[f64; 6], l: &[f64; 6]) -> Option<Lift> {
+        let ac = self.ac(who);
+        let (v, cg) = (x[3], x[4].cos());
+        let (lv, a, b) = (l[3], l[4], l[5] / cg);
+        let rho = a.hypot(b);
+        if rho == 0.0 && lv == 0.0 {
+            return None;
+        }
+        let sign = who.sign();
+        // H is convex (pursuer) / concave (evader) in |w| when sign * lambda_V < 0.
+        let c = if sign * lv < 0.0 {
+            (rho / (2.0 * lv.abs() * ac.k_i * v)).min(ac.cl_max)
+        } else {
+            ac.cl_max
+        };
+        if rho == 0.0 {
+            // Direction immaterial: H does not depend on it.
+            return Some(Lift { cl: c, mu: 0.0 });
+        }
+        Some(lift_from_direction(c, [-sign * a / rho, -sign * b / rho]))
+    }
+
+    fn kinematics(&self, _who: Player, x: &[f64; 6]) -> Kinematics {
+        Kinematics {
+            pos: [x[0], x[1], x[2]],
+            vel: velocity(x[3], x[4], x[5]),
+        }
+    }
+
+    fn flight(&self, _who: Player, x: &[f64; 6]) -> Flight {
+        Flight {
+            pos: [x[0], x[1], x[2]],
+            speed: x[3],
+            gamma: x[4],
+            chi: x[5],
+        }
+    }
+
+    fn state(&self, _who: Player, f: &Flight, prefix: &str) -> Result<[f64; 6], crate::Error> {
+        check_flight(f, prefix, true)?;
+        Ok([f.pos[0], f.pos[1], f.pos[2], f.speed, f.gamma, f.chi])
+    }
+}

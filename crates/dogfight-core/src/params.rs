@@ -1,0 +1,115 @@
+//! Aircraft and game parameters (thesis Eqs 3-8..3-13 and Appendix C, Eqs C-1..C-4).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{non_negative, positive, Error};
+use crate::Player;
+
+/// Standard gravity in ft/s^2. The thesis does not print g; this is the value we use.
+pub const G_DEFAULT: f64 = 32.174;
+/// Capture radius R in ft (Ch. II, Eq. 2-13).
+pub const CAPTURE_RADIUS_DEFAULT: f64 = 5000.0;
+/// Maximum lift coefficient. Not printed in the thesis; 0.75 is inferred from Ch. VII (the
+/// open-loop evader's C_L at the start of Run 2 is 0.75 while saturated).
+pub const CL_MAX_DEFAULT: f64 = 0.75;
+
+/// Performance constants of one aircraft (Eqs 3-8..3-10, Appendix C).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Aircraft {
+    /// k_T = T g / W, specific thrust in ft/s^2 (Eq. 3-9).
+    pub k_t: f64,
+    /// k_D = rho A g / (2 W), in 1/ft (Eq. 3-10).
+    pub k_d: f64,
+    /// k_0, zero-lift drag coefficient (Eq. 3-8).
+    pub k_0: f64,
+    /// k_I, induced drag factor (Eq. 3-8).
+    pub k_i: f64,
+    /// C_Lmax, the bound on |C_L| (Eq. 3-13).
+    pub cl_max: f64,
+    /// Vectogram model only: the specific excess force F in ft/s^2. `None` means
+    /// F = k_D V(t_f)^2 C_Lmax (Eqs 6-99, 6-100).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub force: Option<f64>,
+}
+
+impl Default for Aircraft {
+    /// Appendix C: k_T = 13.416, k_D = 0.0002, k_0 = 0.04, k_I = 0.2; C_Lmax = 0.75.
+    fn default() -> Self {
+        Aircraft {
+            k_t: 13.416,
+            k_d: 0.0002,
+            k_0: 0.04,
+            k_i: 0.2,
+            cl_max: CL_MAX_DEFAULT,
+            force: None,
+        }
+    }
+}
+
+impl Aircraft {
+    /// Checks every constant; `prefix` names the aircraft in the error (`pursuer`/`evader`).
+    pub fn validate(&self, prefix: &str) -> Result<(), Error> {
+        let f = |name: &str| format!("{prefix}.{name}");
+        non_negative(&f("k_t"), self.k_t)?;
+        positive(&f("k_d"), self.k_d)?;
+        non_negative(&f("k_0"), self.k_0)?;
+        positive(&f("k_i"), self.k_i)?;
+        positive(&f("cl_max"), self.cl_max)?;
+        if let Some(force) = self.force {
+            positive(&f("force"), force)?;
+        }
+        Ok(())
+    }
+}
+
+/// Everything that defines the game apart from the state: both aircraft, g and R.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GameParams {
+    /// Acceleration of gravity in ft/s^2.
+    pub g: f64,
+    /// Radius R of the capture sphere in ft.
+    pub capture_radius: f64,
+    /// The pursuer's constants.
+    pub pursuer: Aircraft,
+    /// The evader's constants.
+    pub evader: Aircraft,
+}
+
+impl Default for GameParams {
+    fn default() -> Self {
+        GameParams {
+            g: G_DEFAULT,
+            capture_radius: CAPTURE_RADIUS_DEFAULT,
+            pursuer: Aircraft::default(),
+            evader: Aircraft::default(),
+        }
+    }
+}
+
+impl GameParams {
+    /// The aircraft of `who`.
+    pub fn aircraft(&self, who: Player) -> &Aircraft {
+        match who {
+            Player::Pursuer => &self.pursuer,
+            Player::Evader => &self.evader,
+        }
+    }
+
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), Error> {
+        non_negative("g", self.g)?;
+        positive("capture_radius", self.capture_radius)?;
+        self.pursuer.validate("pursuer")?;
+        self.evader.validate("evader")?;
+        Ok(())
+    }
+
+    /// Sets C_Lmax of both aircraft.
+    pub fn with_cl_max(mut self, cl_max: f64) -> Self {
+        self.pursuer.cl_max = cl_max;
+        self.evader.cl_max = cl_max;
+        self
+    }
+}

@@ -1,0 +1,4 @@
+//! Solvers: each takes a problem and returns a plain solution with its diagnostics and a
+//! reason for stopping.
+
+pub mod backward;

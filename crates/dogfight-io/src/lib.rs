@@ -1,0 +1,8 @@
+//! dogfight-io: the edge of the toolkit. Scenario files are parsed strictly and validated into
+//! the typed values of `dogfight-core` before any work starts; results are written as CSV and
+//! JSON. Nothing numeric lives here.
+
+pub mod output;
+pub mod scenario;
+
+pub use scenario::{BackwardScenario, Scenario, ScenarioError};
