@@ -12,9 +12,15 @@ use clap::{Parser, Subcommand};
 use dogfight_core::game::THESIS_RUNS;
 use dogfight_core::model::{Model, ModelKind, Standard, Vectogram, ZeroG};
 use dogfight_core::solve::backward::{self, BackwardProblem, BackwardSolution, Record};
+use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem};
+use dogfight_core::strategy::{self, open_loop::OpenLoop, Strategy};
+use dogfight_core::Flight;
 use dogfight_core::{GameParams, TerminalParams};
+use dogfight_io::initial::read_initial;
 use dogfight_io::output;
 use dogfight_io::scenario::{BackwardScenario, Scenario};
+
+mod reproduce;
 
 #[derive(Parser)]
 #[command(
@@ -34,6 +40,43 @@ enum Command {
     Backward(BackwardArgs),
     /// The thesis's Runs 1-4 (Appendix C): 10 s backward with every model.
     Runs(RunsArgs),
+    /// Forward engagement of two feedback laws from an initial state.
+    Simulate(SimulateArgs),
+    /// The main job: Chapter VII reproduced, with the thesis's numbers beside ours.
+    Reproduce(reproduce::ReproduceArgs),
+}
+
+#[derive(clap::Args)]
+struct SimulateArgs {
+    /// The JSON of `dogfight backward --json` (its "start" is used), or a scenario TOML with
+    /// [initial.pursuer] and [initial.evader].
+    #[arg(long)]
+    initial: PathBuf,
+    /// The pursuer's law (pseudo, pseudo-bang, pseudo-energy, app-b, pure-pursuit, open-loop,
+    /// vectogram).
+    #[arg(long)]
+    pursuer: Option<String>,
+    /// The evader's law.
+    #[arg(long)]
+    evader: Option<String>,
+    /// standard, zero-g or vectogram (default: the file's, else standard).
+    #[arg(long)]
+    model: Option<String>,
+    /// Seconds between control updates.
+    #[arg(long, allow_hyphen_values = true)]
+    dt: Option<f64>,
+    /// Longest engagement, s.
+    #[arg(long, allow_hyphen_values = true)]
+    max_time: Option<f64>,
+    /// C_Lmax of both aircraft (default 0.75).
+    #[arg(long, allow_hyphen_values = true)]
+    clmax: Option<f64>,
+    /// Write one row per update as CSV.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Print one JSON object to stdout.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(clap::Args)]
@@ -104,6 +147,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Backward(a) => cmd_backward(a),
         Command::Runs(a) => cmd_runs(a),
+        Command::Simulate(a) => cmd_simulate(a),
+        Command::Reproduce(a) => reproduce::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -119,7 +164,7 @@ fn main() -> ExitCode {
     }
 }
 
-fn usage(e: impl std::fmt::Display) -> anyhow::Error {
+pub(crate) fn usage(e: impl std::fmt::Display) -> anyhow::Error {
     anyhow::Error::new(Usage(e.to_string()))
 }
 
@@ -305,4 +350,144 @@ fn runs_one<const N: usize, M: Model<N>>(
         Some(&job.terminal),
         &sol,
     ))
+}
+
+fn cmd_simulate(a: SimulateArgs) -> Result<()> {
+    let init = read_initial(&a.initial).map_err(usage)?;
+    let mut scenario = init.scenario.clone();
+    if let Some(c) = a.clmax {
+        for s in [&mut scenario.pursuer, &mut scenario.evader] {
+            s.get_or_insert_with(Default::default).cl_max = Some(c);
+        }
+    }
+    let params = scenario.game_params();
+    params.validate().map_err(usage)?;
+    let kind: ModelKind = match &a.model {
+        Some(m) => m.parse().map_err(usage)?,
+        None => init.model.unwrap_or(ModelKind::Standard),
+    };
+    let strat = scenario.strategy.clone().unwrap_or_default();
+    let pursuer = a.pursuer.or(strat.pursuer).ok_or_else(|| {
+        usage("pursuer: no strategy given (--pursuer NAME or [strategy] pursuer)")
+    })?;
+    let evader = a
+        .evader
+        .or(strat.evader)
+        .ok_or_else(|| usage("evader: no strategy given (--evader NAME or [strategy] evader)"))?;
+    strategy::check_fits(&pursuer, kind, "pursuer").map_err(usage)?;
+    strategy::check_fits(&evader, kind, "evader").map_err(usage)?;
+    let defaults = EngageOptions::default();
+    let mut opts = EngageOptions {
+        dt: a.dt.or(scenario.dt).unwrap_or(defaults.dt),
+        max_time: a
+            .max_time
+            .or(scenario.max_time)
+            .unwrap_or(defaults.max_time),
+        limits: scenario.backward_options().limits,
+        ..defaults
+    };
+    opts.ode.rtol = scenario.backward_options().ode.rtol;
+    opts.ode.atol = scenario.backward_options().ode.atol;
+    opts.validate().map_err(usage)?;
+    let ctx = SimContext {
+        flights: init.flights,
+        params,
+        terminal: init.terminal,
+        duration: init.duration,
+        opts,
+        names: [pursuer, evader],
+        csv: a.csv,
+        json: a.json,
+    };
+    // The terminal speeds fix the zero-g speeds and the vectogram force when known.
+    let speeds = match (&ctx.terminal, kind) {
+        (Some(t), _) => {
+            let ts = t.terminal_state(params.capture_radius);
+            [ts.pursuer.speed, ts.evader.speed]
+        }
+        _ => [init.flights[0].speed, init.flights[1].speed],
+    };
+    match kind {
+        ModelKind::Standard => simulate_with(Standard::new(&params), &ctx, strategy::standard_law),
+        ModelKind::ZeroG => simulate_with(
+            ZeroG::new([params.pursuer, params.evader], speeds),
+            &ctx,
+            strategy::zero_g_law,
+        ),
+        ModelKind::Vectogram => {
+            let f =
+                |a: &dogfight_core::Aircraft, v: f64| a.force.unwrap_or(a.k_d * v * v * a.cl_max);
+            let m = Vectogram::new([f(&params.pursuer, speeds[0]), f(&params.evader, speeds[1])]);
+            simulate_with(m, &ctx, strategy::vectogram_law)
+        }
+    }
+}
+
+struct SimContext {
+    flights: [Flight; 2],
+    params: GameParams,
+    terminal: Option<TerminalParams>,
+    duration: Option<f64>,
+    opts: EngageOptions,
+    names: [String; 2],
+    csv: Option<PathBuf>,
+    json: bool,
+}
+
+type Law<M, const N: usize> = Box<dyn Strategy<M, N>>;
+
+fn simulate_with<const N: usize, M: Model<N> + 'static>(
+    model: M,
+    ctx: &SimContext,
+    law: fn(&str, &str) -> Result<Law<M, N>, dogfight_core::Error>,
+) -> Result<()> {
+    let r = ctx.params.capture_radius;
+    let problem = EngageProblem::new(model.clone(), ctx.flights, r, ctx.opts).map_err(usage)?;
+    let mut laws: Vec<Law<M, N>> = Vec::with_capacity(2);
+    for (name, field) in ctx.names.iter().zip(["pursuer", "evader"]) {
+        if name == "open-loop" {
+            let (Some(t), Some(d)) = (ctx.terminal, ctx.duration) else {
+                return Err(usage(format!(
+                    "{field}: open-loop replays a backward solution: give --initial the JSON of \
+                     `dogfight backward --json` (its terminal parameters and duration are used)"
+                )));
+            };
+            let terminal = t.terminal_state(r);
+            let opts = backward::BackwardOptions {
+                record: Record::Every(0.01),
+                through_capture_sphere: true,
+                ..Default::default()
+            };
+            let bp = BackwardProblem::new(model.clone(), terminal, r, d, opts).map_err(usage)?;
+            let sol = backward::solve(&bp);
+            laws.push(Box::new(OpenLoop::new(model.clone(), &sol)));
+        } else {
+            laws.push(law(name, field).map_err(usage)?);
+        }
+    }
+    let mut evader = laws.pop().expect("two laws");
+    let mut pursuer = laws.pop().expect("two laws");
+    let sol = engage::simulate(&problem, pursuer.as_mut(), evader.as_mut());
+    if let Some(path) = &ctx.csv {
+        let file = File::create(path).with_context(|| format!("--csv {}", path.display()))?;
+        output::write_engage_csv(BufWriter::new(file), problem.model(), &sol)
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
+    if ctx.json {
+        let v = output::engage_json(&sol, M::NAME, &ctx.names[0], &ctx.names[1], ctx.opts.dt);
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!(
+            "{} vs {} ({} model, dt {}): {} at {:.4} s; min range {:.1} ft at {:.4} s",
+            ctx.names[0],
+            ctx.names[1],
+            M::NAME,
+            ctx.opts.dt,
+            sol.outcome.name(),
+            sol.capture_time.unwrap_or(sol.end_time),
+            sol.min_range,
+            sol.min_range_time
+        );
+    }
+    Ok(())
 }

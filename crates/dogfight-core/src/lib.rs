@@ -13,7 +13,9 @@ pub mod game;
 pub mod model;
 pub mod ode;
 pub mod params;
+pub mod quartic;
 pub mod solve;
+pub mod strategy;
 
 pub use error::Error;
 pub use game::{TerminalParams, TerminalState};

@@ -112,3 +112,91 @@ pub fn write_backward_csv<const N: usize, M: Model<N>, W: Write>(
     w.flush()?;
     Ok(())
 }
+
+/// The `simulate --json` object: `outcome`, `capture_time` (null unless captured),
+/// `min_range`, `min_range_time`, plus `end_time`, `started_inside`, `stop_detail` and the
+/// strategy names.
+pub fn engage_json<const N: usize>(
+    sol: &dogfight_core::solve::engage::EngageSolution<N>,
+    model: &str,
+    pursuer: &str,
+    evader: &str,
+    dt: f64,
+) -> Value {
+    json!({
+        "outcome": sol.outcome.name(),
+        "capture_time": sol.capture_time,
+        "min_range": sol.min_range,
+        "min_range_time": sol.min_range_time,
+        "end_time": sol.end_time,
+        "started_inside": sol.started_inside,
+        "stop_detail": sol.stop_detail,
+        "model": model,
+        "pursuer": pursuer,
+        "evader": evader,
+        "dt": dt,
+    })
+}
+
+/// Writes an engagement as CSV: one row per control update with t, both aircraft's
+/// position, velocity, V, gamma, chi and controls, the range, and each law's time-to-go and
+/// every real root of its quartic (6-95) (empty cells where a law has none), so that root
+/// jumps are visible.
+pub fn write_engage_csv<const N: usize, M: Model<N>, W: Write>(
+    out: W,
+    model: &M,
+    sol: &dogfight_core::solve::engage::EngageSolution<N>,
+) -> Result<(), csv::Error> {
+    let mut w = csv::Writer::from_writer(out);
+    let mut header = vec!["t".to_string()];
+    let first = sol.updates.first().map(|u| u.controls);
+    for who in Player::BOTH {
+        let p = &who.name()[..1];
+        for c in ["x", "y", "z", "vx", "vy", "vz", "v", "gamma", "chi"] {
+            header.push(format!("{p}_{c}"));
+        }
+        match first.map(|c| c[who.index()]) {
+            Some(Control::Direction(_)) => header.extend((1..=3).map(|i| format!("{p}_l{i}"))),
+            _ => header.extend([format!("{p}_cl"), format!("{p}_mu")]),
+        }
+    }
+    header.push("range".into());
+    for who in Player::BOTH {
+        let p = &who.name()[..1];
+        header.push(format!("{p}_time_to_go"));
+        header.extend((1..=4).map(|i| format!("{p}_root{i}")));
+    }
+    w.write_record(&header)?;
+    let mut row: Vec<String> = Vec::new();
+    for u in &sol.updates {
+        row.clear();
+        row.push(u.t.to_string());
+        for who in Player::BOTH {
+            let f = model.flight(who, &u.state[who.index()]);
+            let v = f.velocity();
+            row.extend(
+                [
+                    f.pos[0], f.pos[1], f.pos[2], v[0], v[1], v[2], f.speed, f.gamma, f.chi,
+                ]
+                .iter()
+                .map(|x| x.to_string()),
+            );
+            match u.controls[who.index()] {
+                Control::Lift { cl, mu } => row.extend([cl.to_string(), mu.to_string()]),
+                Control::Direction(l) => row.extend(l.iter().map(|x| x.to_string())),
+            }
+        }
+        row.push(u.range.to_string());
+        for who in Player::BOTH {
+            let d = &u.diagnostics[who.index()];
+            row.push(d.time_to_go.map_or(String::new(), |x| x.to_string()));
+            let roots = d.roots.map(|r| r.as_slice().to_vec()).unwrap_or_default();
+            for k in 0..4 {
+                row.push(roots.get(k).map_or(String::new(), |x| x.to_string()));
+            }
+        }
+        w.write_record(&row)?;
+    }
+    w.flush()?;
+    Ok(())
+}

@@ -30,13 +30,38 @@
 //! min_speed = 10.0              # ft/s
 //! max_abs_gamma_deg = 89.9      # degrees
 //! ```
+//!
+//! For `simulate`, a scenario holds the initial state instead of (or beside) the terminal one:
+//!
+//! ```toml
+//! model = "standard"
+//! dt = 0.01                     # s between control updates
+//! max_time = 60.0               # s
+//! [strategy]
+//! pursuer = "pseudo"
+//! evader = "pseudo"
+//! [initial.pursuer]             # ft, ft/s, radians
+//! x = 0.0
+//! y = 0.0
+//! z = 0.0
+//! v = 1200.0
+//! gamma = 0.0
+//! chi = 0.0
+//! [initial.evader]
+//! x = 9000.0
+//! y = 2000.0
+//! z = 500.0
+//! v = 1100.0
+//! gamma = 0.0
+//! chi = 0.5
+//! ```
 
 use std::path::Path;
 
 use dogfight_core::model::ModelKind;
 use dogfight_core::ode;
 use dogfight_core::solve::backward::{BackwardOptions, Limits};
-use dogfight_core::{Aircraft, Error, GameParams, TerminalParams};
+use dogfight_core::{Aircraft, Error, Flight, GameParams, TerminalParams};
 use serde::Deserialize;
 
 /// Why a scenario could not be read.
@@ -86,8 +111,66 @@ pub struct Scenario {
     pub evader: Option<AircraftSection>,
     /// Integrator settings.
     pub integrator: Option<IntegratorSection>,
-    /// Domain limits of backward paths.
+    /// Domain limits of paths.
     pub limits: Option<LimitsSection>,
+    /// `simulate`: both aircraft's initial flight conditions.
+    pub initial: Option<InitialSection>,
+    /// `simulate`: the strategies by name.
+    pub strategy: Option<StrategySection>,
+    /// `simulate`: control update interval, s.
+    pub dt: Option<f64>,
+    /// `simulate`: longest engagement, s.
+    pub max_time: Option<f64>,
+}
+
+/// `[initial]`: `[initial.pursuer]` and `[initial.evader]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialSection {
+    /// The pursuer at t = 0.
+    pub pursuer: FlightSection,
+    /// The evader at t = 0.
+    pub evader: FlightSection,
+}
+
+/// One aircraft's flight condition: ft, ft/s, radians.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlightSection {
+    /// ft.
+    pub x: f64,
+    /// ft.
+    pub y: f64,
+    /// ft (up).
+    pub z: f64,
+    /// Speed, ft/s.
+    pub v: f64,
+    /// Flight-path angle, rad.
+    pub gamma: f64,
+    /// Heading, rad.
+    pub chi: f64,
+}
+
+impl FlightSection {
+    /// As a core flight condition.
+    pub fn flight(&self) -> Flight {
+        Flight {
+            pos: [self.x, self.y, self.z],
+            speed: self.v,
+            gamma: self.gamma,
+            chi: self.chi,
+        }
+    }
+}
+
+/// `[strategy]`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StrategySection {
+    /// The pursuer's law.
+    pub pursuer: Option<String>,
+    /// The evader's law.
+    pub evader: Option<String>,
 }
 
 /// `[game]`.

@@ -156,6 +156,11 @@ pub trait Model<const N: usize>: Clone + Send + Sync {
         Flight::from_kinematics(&self.kinematics(who, x))
     }
 
+    /// The magnitude F of the specific maneuvering force the vectogram-based laws attribute to
+    /// the aircraft in state `x`: its maximum specific lift k_D V^2 C_Lmax (Eqs 6-99, 7-6), or
+    /// the vectogram model's own F.
+    fn max_force(&self, who: Player, x: &[f64; N]) -> f64;
+
     /// Whether the model is singular in vertical flight (|gamma| = 90 deg: Eqs 3-19, 3-24
     /// divide by cos gamma) and at zero speed (Eq. 3-18 divides by V).
     const SINGULAR_AT_VERTICAL_AND_REST: bool = true;
@@ -294,5 +299,59 @@ impl core::str::FromStr for ModelKind {
                 format!("unknown model '{other}' (expected standard, zero-g or vectogram)"),
             )),
         }
+    }
+}
+
+/// The flight-path frame of a velocity direction (gamma, chi): the unit velocity V^, the
+/// lift direction at zero bank n_up = (-sin g cos c, -sin g sin c, cos g), and the side
+/// direction n_side = (-sin c, cos c, 0). A lift C_L at bank mu points along
+/// cos mu n_up + sin mu n_side (Eqs 3-18, 3-19; the components of Eq. 7-3).
+#[inline]
+pub fn flight_frame(gamma: f64, chi: f64) -> [[f64; 3]; 3] {
+    let (sg, cg) = gamma.sin_cos();
+    let (sc, cc) = chi.sin_cos();
+    [
+        [cg * cc, cg * sc, sg],
+        [-sg * cc, -sg * sc, cg],
+        [-sc, cc, 0.0],
+    ]
+}
+
+/// The lift that points along the part of `dir` normal to the velocity, with |C_L| = `c`
+/// (C_L signed and mu in [-pi/2, pi/2] by the thesis's convention). Also returns the
+/// length of that normal part (|dir x V^| for a unit `dir`). Where it vanishes the bank is
+/// immaterial and mu = 0 is returned.
+#[inline]
+pub fn lift_along(gamma: f64, chi: f64, dir: &[f64; 3], c: f64) -> (Lift, f64) {
+    let [_, up, side] = flight_frame(gamma, chi);
+    let a = dot3(dir, &up);
+    let b = dot3(dir, &side);
+    let n = a.hypot(b);
+    if n == 0.0 {
+        return (Lift { cl: c, mu: 0.0 }, 0.0);
+    }
+    (lift_from_direction(c, [a / n, b / n]), n)
+}
+
+/// Models whose controls are a lift coefficient and a bank angle (standard, zero-g).
+pub trait LiftModel<const N: usize>: Model<N, Control = Lift> {
+    /// The constants of `who`'s aircraft.
+    fn aircraft(&self, who: Player) -> &crate::Aircraft;
+
+    /// C_Lmax of `who`.
+    fn cl_max(&self, who: Player) -> f64 {
+        self.aircraft(who).cl_max
+    }
+}
+
+impl LiftModel<6> for Standard {
+    fn aircraft(&self, who: Player) -> &crate::Aircraft {
+        &self.aircraft[who.index()]
+    }
+}
+
+impl LiftModel<5> for ZeroG {
+    fn aircraft(&self, who: Player) -> &crate::Aircraft {
+        &self.aircraft[who.index()]
     }
 }

@@ -107,6 +107,11 @@ impl Model<6> for Standard {
         Some(lift_from_direction(c, [-sign * a / rho, -sign * b / rho]))
     }
 
+    fn max_force(&self, who: Player, x: &[f64; 6]) -> f64 {
+        let a = self.ac(who);
+        a.k_d * x[3] * x[3] * a.cl_max
+    }
+
     fn kinematics(&self, _who: Player, x: &[f64; 6]) -> Kinematics {
         Kinematics {
             pos: [x[0], x[1], x[2]],

@@ -51,6 +51,10 @@ impl Model<6> for Vectogram {
         Some(Direction([s * l[3], s * l[4], s * l[5]]))
     }
 
+    fn max_force(&self, who: Player, _x: &[f64; 6]) -> f64 {
+        self.force[who.index()]
+    }
+
     fn kinematics(&self, _who: Player, x: &[f64; 6]) -> Kinematics {
         Kinematics {
             pos: [x[0], x[1], x[2]],

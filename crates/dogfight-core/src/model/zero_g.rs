@@ -81,6 +81,12 @@ impl Model<5> for ZeroG {
         ))
     }
 
+    fn max_force(&self, who: Player, _x: &[f64; 5]) -> f64 {
+        let a = &self.aircraft[who.index()];
+        let v = self.speed[who.index()];
+        a.k_d * v * v * a.cl_max
+    }
+
     fn kinematics(&self, who: Player, x: &[f64; 5]) -> Kinematics {
         Kinematics {
             pos: [x[0], x[1], x[2]],

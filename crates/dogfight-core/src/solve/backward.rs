@@ -18,54 +18,12 @@ use crate::error::{positive, Error};
 use crate::game::{sub, TerminalState};
 use crate::model::{dot3, Control, Model};
 use crate::ode::{self, EventFn, OdeError, OdeSystem, StepView, StopReason};
+pub use crate::solve::limits::Limits;
+use crate::solve::limits::{domain_margins, LIMIT_FIELDS};
 use crate::Player;
 
 /// `[x_P, lambda_P, x_E, lambda_E]`.
 pub type Augmented<const N: usize> = [[f64; N]; 4];
-
-/// Bounds of the region in which a backward path is accepted.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Limits {
-    /// Speeds above this (ft/s) stop the integration: speeds run away in backward time
-    /// (Ch. IV, "Examination of Open-Loop Solutions").
-    pub max_speed: f64,
-    /// Speeds below this (ft/s) stop it (standard model: Eq. 3-18 divides by V).
-    pub min_speed: f64,
-    /// |gamma| above this (rad) stops it: vertical flight is singular (Eq. 3-19).
-    pub max_abs_gamma: f64,
-}
-
-impl Default for Limits {
-    fn default() -> Self {
-        Limits {
-            max_speed: 3000.0,
-            min_speed: 10.0,
-            max_abs_gamma: 89.9_f64.to_radians(),
-        }
-    }
-}
-
-impl Limits {
-    /// Checks the limits.
-    pub fn validate(&self) -> Result<(), Error> {
-        positive("limits.max_speed", self.max_speed)?;
-        positive("limits.min_speed", self.min_speed)?;
-        positive("limits.max_abs_gamma", self.max_abs_gamma)?;
-        if self.min_speed >= self.max_speed {
-            return Err(Error::field(
-                "limits.min_speed",
-                format!("must be below limits.max_speed = {}", self.max_speed),
-            ));
-        }
-        if self.max_abs_gamma >= core::f64::consts::FRAC_PI_2 {
-            return Err(Error::field(
-                "limits.max_abs_gamma",
-                "must be below 90 degrees (vertical flight is singular)",
-            ));
-        }
-        Ok(())
-    }
-}
 
 /// Which points of the path to keep.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -321,27 +279,6 @@ impl<M: Model<N>, const N: usize> BackwardProblem<M, N> {
     /// The capture radius R.
     pub fn capture_radius(&self) -> f64 {
         self.capture_radius
-    }
-}
-
-const LIMIT_FIELDS: [&str; 3] = ["max_speed", "min_speed", "max_abs_gamma"];
-
-/// Margins of the domain limits (positive inside): max speed, min speed, gamma.
-fn domain_margins<M: Model<N>, const N: usize>(
-    model: &M,
-    who: Player,
-    x: &[f64; N],
-    limits: &Limits,
-) -> [f64; 3] {
-    let f = model.flight(who, x);
-    if M::SINGULAR_AT_VERTICAL_AND_REST {
-        [
-            limits.max_speed - f.speed,
-            f.speed - limits.min_speed,
-            limits.max_abs_gamma - f.gamma.abs(),
-        ]
-    } else {
-        [limits.max_speed - f.speed, f64::INFINITY, f64::INFINITY]
     }
 }
 

@@ -2,3 +2,7 @@
 //! reason for stopping.
 
 pub mod backward;
+pub mod engage;
+pub mod limits;
+
+pub use limits::Limits;
