@@ -1,0 +1,307 @@
+//! `simulate` and `reproduce` on the command line: the JSON contract, the example scenarios,
+//! and bad input.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn dogfight(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_dogfight"))
+        .args(args)
+        .current_dir(workspace())
+        .output()
+        .expect("run dogfight")
+}
+
+fn workspace() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn assert_bad_input(args: &[&str], needle: &str) {
+    let o = dogfight(args);
+    let err = stderr(&o);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{args:?}: exit {:?}, stderr {err}",
+        o.status
+    );
+    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {err}"
+    );
+    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
+}
+
+fn backward_json(dir: &std::path::Path, run: usize) -> PathBuf {
+    let o = dogfight(&[
+        "backward",
+        "--scenario",
+        &format!("examples/run{run}.toml"),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let p = dir.join(format!("run{run}.json"));
+    std::fs::write(&p, &o.stdout).unwrap();
+    p
+}
+
+#[test]
+fn simulate_json_contract_and_thesis_run1() {
+    let dir = tempfile::tempdir().unwrap();
+    let init = backward_json(dir.path(), 1);
+    let csv = dir.path().join("e.csv");
+    let o = dogfight(&[
+        "simulate",
+        "--initial",
+        init.to_str().unwrap(),
+        "--pursuer",
+        "pseudo",
+        "--evader",
+        "pseudo",
+        "--json",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["outcome"], "captured");
+    // Thesis Value 10.0 s for Run 1 (Ch. VII); expected within 0.1 s.
+    let tc = v["capture_time"].as_f64().unwrap();
+    assert!((tc - 10.0).abs() < 0.1, "capture at {tc}");
+    assert_eq!(v["min_range"].as_f64().unwrap(), 5000.0);
+    assert!((v["min_range_time"].as_f64().unwrap() - tc).abs() < 1e-12);
+    // CSV: one row per update, with every quartic root.
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    for col in [
+        "t",
+        "p_cl",
+        "e_mu",
+        "range",
+        "p_time_to_go",
+        "p_root1",
+        "e_root4",
+    ] {
+        assert!(header.contains(&col), "missing {col}");
+    }
+    let rows = text.lines().count() - 1;
+    assert_eq!(rows, (tc / 0.01).ceil() as usize);
+}
+
+#[test]
+fn open_loop_replay_from_backward_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let init = backward_json(dir.path(), 4);
+    let o = dogfight(&[
+        "simulate",
+        "--initial",
+        init.to_str().unwrap(),
+        "--pursuer",
+        "open-loop",
+        "--evader",
+        "open-loop",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let tc = v["capture_time"].as_f64().unwrap();
+    assert!((tc - 10.0).abs() < 1e-3, "replay captured at {tc}");
+}
+
+#[test]
+fn toml_initial_state_runs() {
+    let o = dogfight(&["simulate", "--initial", "examples/head_on.toml", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(["captured", "escaped", "timeout"].contains(&v["outcome"].as_str().unwrap()));
+}
+
+#[test]
+fn simulate_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let init = backward_json(dir.path(), 1);
+    let i = init.to_str().unwrap();
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            i,
+            "--pursuer",
+            "warp",
+            "--evader",
+            "pseudo",
+        ],
+        "unknown strategy",
+    );
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            i,
+            "--pursuer",
+            "vectogram",
+            "--evader",
+            "pseudo",
+        ],
+        "does not fit the standard model",
+    );
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            i,
+            "--pursuer",
+            "pseudo",
+            "--evader",
+            "pseudo",
+            "--dt",
+            "0",
+        ],
+        "dt",
+    );
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            i,
+            "--pursuer",
+            "pseudo",
+            "--evader",
+            "pseudo",
+            "--dt",
+            "-0.1",
+        ],
+        "dt",
+    );
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            i,
+            "--pursuer",
+            "pseudo",
+            "--evader",
+            "pseudo",
+            "--dt",
+            "nan",
+        ],
+        "dt",
+    );
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            i,
+            "--pursuer",
+            "pseudo",
+            "--evader",
+            "pseudo",
+            "--max-time",
+            "inf",
+        ],
+        "max_time",
+    );
+    assert_bad_input(
+        &["simulate", "--initial", i, "--evader", "pseudo"],
+        "pursuer",
+    );
+    // Files that are not initial states.
+    let bad = dir.path().join("bad.json");
+    std::fs::write(&bad, "{\"start\": {\"pursuer\": {\"x\": 1}}}").unwrap();
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            bad.to_str().unwrap(),
+            "--pursuer",
+            "pseudo",
+            "--evader",
+            "pseudo",
+        ],
+        "start.pursuer.y",
+    );
+    std::fs::write(&bad, "{not json").unwrap();
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            bad.to_str().unwrap(),
+            "--pursuer",
+            "pseudo",
+            "--evader",
+            "pseudo",
+        ],
+        "bad.json",
+    );
+    let toml = dir.path().join("v.toml");
+    std::fs::write(
+        &toml,
+        "[initial.pursuer]\nx=0\ny=0\nz=0\nv=1000\ngamma=1.6\nchi=0\n[initial.evader]\nx=9000\ny=0\nz=0\nv=900\ngamma=0\nchi=0\n",
+    )
+    .unwrap();
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            toml.to_str().unwrap(),
+            "--pursuer",
+            "pseudo",
+            "--evader",
+            "pseudo",
+        ],
+        "pursuer.gamma",
+    );
+    std::fs::write(&toml, "[initial.pursuer]\nx=0\n").unwrap();
+    assert_bad_input(
+        &[
+            "simulate",
+            "--initial",
+            toml.to_str().unwrap(),
+            "--pursuer",
+            "pseudo",
+            "--evader",
+            "pseudo",
+        ],
+        "v.toml",
+    );
+}
+
+#[test]
+fn reproduce_writes_report_and_results() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = dogfight(&["reproduce", "--out", dir.path().to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    for needle in [
+        "46.89",
+        "48.04 -> 6.83",
+        "1.11 -> 104.20",
+        "5014 ft",
+        "dt = 0.2",
+        "C_Lmax = 0.77",
+    ] {
+        assert!(report.contains(needle), "report lacks {needle}");
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("results.json")).unwrap())
+            .unwrap();
+    let runs = v["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 4);
+    // Runs 1 and 4: within 0.1 s of the thesis's Values (10.0, 10.1).
+    for (i, value) in [(0usize, 10.0), (3, 10.1)] {
+        let tc = runs[i]["forward"][0]["capture_time"].as_f64().unwrap();
+        assert!((tc - value).abs() < 0.1, "run {}: {tc}", i + 1);
+    }
+    // The open-loop evader's C_L at the start of Run 2 is saturated at C_Lmax = 0.75 (the
+    // basis of the inferred C_Lmax).
+    let cl = runs[1]["open_loop_evader_cl_start"].as_f64().unwrap();
+    assert!((cl.abs() - 0.75).abs() < 1e-12, "{cl}");
+    assert!(dir.path().join("forward/run3_pseudo.csv").exists());
+    assert!(dir.path().join("backward/run2_vectogram.csv").exists());
+}
