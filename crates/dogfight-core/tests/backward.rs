@@ -312,3 +312,51 @@ fn exact_tail_chase_is_singular_for_the_standard_model_limit() {
     let last = sol.start;
     assert!((last.state(Player::Pursuer)[0] + 1200.0 * 5.0).abs() < 1e-6);
 }
+
+/// The standard model's lift saturates with a kink; the solver locates each switch and
+/// restarts there with the branch of the law fixed in between, so no step straddles it.
+/// The switch points are on the path, and the path agrees with a much tighter integration.
+#[test]
+fn lift_saturation_switches_are_located_and_accurate() {
+    let p = GameParams::default();
+    let t = run_terminal(0);
+    let m = Standard::new(&p);
+    let (_, sol) = solve_model(m.clone(), t, 10.0, Default::default());
+    for who in Player::BOTH {
+        let g: Vec<f64> = sol
+            .samples
+            .iter()
+            .map(|s| m.control_switch(who, s.state(who), s.costate(who)).unwrap())
+            .collect();
+        // Interior near t_f, saturated at the start (Ch. IV: "the coefficients of lift remained
+        // at their maxima ... unless a tail-chase situation was being approached").
+        assert!(g[5] < 0.0 && *g.last().unwrap() > 0.0, "{who}");
+        let scale = g.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let closest = g.iter().fold(f64::INFINITY, |a, b| a.min(b.abs()));
+        assert!(
+            closest <= 1e-9 * scale,
+            "{who}: no sample on the switch ({closest:e})"
+        );
+    }
+    let mut tight = BackwardOptions::default();
+    tight.ode.rtol = 1e-13;
+    tight.ode.atol = 1e-15;
+    let (_, reference) = solve_model(m.clone(), t, 10.0, tight);
+    for who in Player::BOTH {
+        let a = m.flight(who, sol.start.state(who));
+        let b = m.flight(who, reference.start.state(who));
+        for i in 0..3 {
+            assert!(
+                (a.pos[i] - b.pos[i]).abs() < 1e-5,
+                "{who} pos {i}: {} vs {}",
+                a.pos[i],
+                b.pos[i]
+            );
+        }
+    }
+    assert!(
+        sol.stats.n_rejected < sol.stats.n_accepted,
+        "{:?}",
+        sol.stats
+    );
+}

@@ -170,6 +170,29 @@ pub trait Model<const N: usize>: Clone + Send + Sync {
     /// a speed that differs from a fixed-speed model's).
     fn state(&self, who: Player, flight: &Flight, prefix: &str) -> Result<[f64; N], crate::Error>;
 
+    /// A function of the player's state and costates that changes sign where the optimal
+    /// control law switches branch with a kink (the standard model's C_L reaching C_Lmax), or
+    /// `None` for models without such a switch. Solvers stop and restart the integrator there
+    /// so that no step straddles the kink.
+    fn control_switch(&self, _who: Player, _x: &[f64; N], _lam: &[f64; N]) -> Option<f64> {
+        None
+    }
+
+    /// The optimal control with the branch of the law fixed: `saturated` true takes the
+    /// saturated branch, false the interior one, each continued analytically past the switch
+    /// (so that an integrator step sees a smooth right-hand side); the solver detects the
+    /// switch with [`Model::control_switch`] and changes branch there. Models without a
+    /// switch ignore `saturated`.
+    fn optimal_control_on_branch(
+        &self,
+        who: Player,
+        x: &[f64; N],
+        lam: &[f64; N],
+        _saturated: bool,
+    ) -> Option<Self::Control> {
+        self.optimal_control(who, x, lam)
+    }
+
     /// Indices of the costates that multiply the controls (V, gamma, chi or the velocity
     /// costates). They vanish at t_f (Eqs 4-61..4-63, 5-40..5-41, 6-50..6-52).
     fn control_costates(&self) -> core::ops::Range<usize> {

@@ -29,6 +29,33 @@ impl Standard {
     fn ac(&self, who: Player) -> &Aircraft {
         &self.aircraft[who.index()]
     }
+
+    /// The lift of [`Model::optimal_control`]; `branch` Some(saturated) fixes the branch
+    /// (interior: the stationary |C_L| unclipped; saturated: C_Lmax).
+    #[inline]
+    fn lift(&self, who: Player, x: &[f64; 6], l: &[f64; 6], branch: Option<bool>) -> Option<Lift> {
+        let ac = self.ac(who);
+        let (v, cg) = (x[3], x[4].cos());
+        let (lv, a, b) = (l[3], l[4], l[5] / cg);
+        let rho = a.hypot(b);
+        if rho == 0.0 && lv == 0.0 {
+            return None;
+        }
+        let sign = who.sign();
+        let interior = || rho / (2.0 * lv.abs() * ac.k_i * v);
+        // H is convex (pursuer) / concave (evader) in |w| when sign * lambda_V < 0.
+        let c = match branch {
+            None if sign * lv < 0.0 => interior().min(ac.cl_max),
+            None => ac.cl_max,
+            Some(true) => ac.cl_max,
+            Some(false) => interior(),
+        };
+        if rho == 0.0 {
+            // Direction immaterial: H does not depend on it.
+            return Some(Lift { cl: c, mu: 0.0 });
+        }
+        Some(lift_from_direction(c, [-sign * a / rho, -sign * b / rho]))
+    }
 }
 
 impl Model<6> for Standard {
@@ -86,30 +113,35 @@ impl Model<6> for Standard {
     /// C_Lmax, and C_Lmax otherwise.
     #[inline]
     fn optimal_control(&self, who: Player, x: &[f64; 6], l: &[f64; 6]) -> Option<Lift> {
-        let ac = self.ac(who);
-        let (v, cg) = (x[3], x[4].cos());
-        let (lv, a, b) = (l[3], l[4], l[5] / cg);
-        let rho = a.hypot(b);
-        if rho == 0.0 && lv == 0.0 {
-            return None;
-        }
-        let sign = who.sign();
-        // H is convex (pursuer) / concave (evader) in |w| when sign * lambda_V < 0.
-        let c = if sign * lv < 0.0 {
-            (rho / (2.0 * lv.abs() * ac.k_i * v)).min(ac.cl_max)
-        } else {
-            ac.cl_max
-        };
-        if rho == 0.0 {
-            // Direction immaterial: H does not depend on it.
-            return Some(Lift { cl: c, mu: 0.0 });
-        }
-        Some(lift_from_direction(c, [-sign * a / rho, -sign * b / rho]))
+        self.lift(who, x, l, None)
+    }
+
+    #[inline]
+    fn optimal_control_on_branch(
+        &self,
+        who: Player,
+        x: &[f64; 6],
+        l: &[f64; 6],
+        saturated: bool,
+    ) -> Option<Lift> {
+        self.lift(who, x, l, Some(saturated))
     }
 
     fn max_force(&self, who: Player, x: &[f64; 6]) -> f64 {
         let a = self.ac(who);
         a.k_d * x[3] * x[3] * a.cl_max
+    }
+
+    /// rho - 2 max(-s lambda_V, 0) k_I V C_Lmax, with rho = |(lambda_gamma, lambda_chi /
+    /// cos gamma)| and s the player's sign: negative where the interior C_L of Eq. (4-24) is
+    /// below C_Lmax, positive where the lift is saturated. Continuous (no division), zero at
+    /// t_f.
+    #[inline]
+    fn control_switch(&self, who: Player, x: &[f64; 6], l: &[f64; 6]) -> Option<f64> {
+        let ac = self.ac(who);
+        let rho = l[4].hypot(l[5] / x[4].cos());
+        let convex = (-who.sign() * l[3]).max(0.0);
+        Some(rho - 2.0 * convex * ac.k_i * x[3] * ac.cl_max)
     }
 
     fn kinematics(&self, _who: Player, x: &[f64; 6]) -> Kinematics {

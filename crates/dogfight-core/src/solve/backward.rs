@@ -286,12 +286,18 @@ impl<M: Model<N>, const N: usize> BackwardProblem<M, N> {
 #[derive(Debug, Clone, Copy)]
 pub struct MinimaxSystem<'a, M, const N: usize> {
     model: &'a M,
+    /// Per player: the branch of the control law held fixed during integration (Some(true)
+    /// saturated, Some(false) interior), or None to use the law as it is.
+    branch: [Option<bool>; 2],
 }
 
 impl<'a, M, const N: usize> MinimaxSystem<'a, M, N> {
     /// The system of `model`.
     pub fn new(model: &'a M) -> Self {
-        MinimaxSystem { model }
+        MinimaxSystem {
+            model,
+            branch: [None, None],
+        }
     }
 }
 
@@ -301,12 +307,36 @@ impl<M: Model<N>, const N: usize> MinimaxSystem<'_, M, N> {
     #[inline]
     pub fn controls(&self, y: &Augmented<N>) -> [M::Control; 2] {
         let m = self.model;
-        [
-            m.optimal_control_limit(Player::Pursuer, &y[0], &y[1])
-                .unwrap_or_default(),
-            m.optimal_control_limit(Player::Evader, &y[2], &y[3])
-                .unwrap_or_default(),
-        ]
+        Player::BOTH.map(|who| {
+            let i = who.index();
+            let (x, lam) = (&y[2 * i], &y[2 * i + 1]);
+            let at_tf = lam[m.control_costates()].iter().all(|&l| l == 0.0);
+            match self.branch[i] {
+                Some(sat) if !at_tf => m.optimal_control_on_branch(who, x, lam, sat),
+                _ => m.optimal_control_limit(who, x, lam),
+            }
+            .unwrap_or_default()
+        })
+    }
+
+    /// Fixes the branch of each player's control law from the sign of its switch function
+    /// at `y` (see [`Model::control_switch`]); `hint` decides where the function is zero.
+    fn set_branches(&mut self, y: &Augmented<N>, hint: [Option<bool>; 2]) {
+        for who in Player::BOTH {
+            let i = who.index();
+            self.branch[i] = self
+                .model
+                .control_switch(who, &y[2 * i], &y[2 * i + 1])
+                .and_then(|g| {
+                    if g > 0.0 {
+                        Some(true)
+                    } else if g < 0.0 {
+                        Some(false)
+                    } else {
+                        hint[i]
+                    }
+                });
+        }
     }
 
     /// The full sample at (t, y).
@@ -347,6 +377,8 @@ enum Watch<'a, M> {
     },
     /// (|r|^2 - R^2) / R^2, offset so that it is exactly zero at t_f.
     Capture { r2: f64, offset: f64 },
+    /// The model's control switch (a kink in the control law): the integrator restarts there.
+    Switch { model: &'a M, who: Player },
 }
 
 impl<M: Model<N>, const N: usize> EventFn<Augmented<N>> for Watch<'_, M> {
@@ -360,6 +392,10 @@ impl<M: Model<N>, const N: usize> EventFn<Augmented<N>> for Watch<'_, M> {
                 limits,
             } => domain_margins(*model, *who, &y[2 * who.index()], limits)[*which],
             Watch::Capture { r2, offset } => capture_margin(y, *r2) - *offset,
+            Watch::Switch { model, who } => {
+                let i = 2 * who.index();
+                model.control_switch(*who, &y[i], &y[i + 1]).unwrap_or(1.0)
+            }
         }
     }
 }
@@ -379,6 +415,20 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
     let mut sys = MinimaxSystem::new(model);
     let y0 = problem.y0;
     let terminal = sys.sample(0.0, &y0);
+    // At t_f the switch functions vanish: take the branch from their first-order behaviour,
+    // with the control costates replaced by -dlambda/dt(t_f) as in the control limit.
+    let hint = Player::BOTH.map(|who| {
+        let i = who.index();
+        let (x, lam) = (&y0[2 * i], &y0[2 * i + 1]);
+        let u = model.optimal_control_limit(who, x, lam).unwrap_or_default();
+        let rate = model.costate_rate(who, x, lam, &u);
+        let mut eff = *lam;
+        for k in model.control_costates() {
+            eff[k] = -rate[k];
+        }
+        model.control_switch(who, x, &eff).map(|g| g > 0.0)
+    });
+    sys.set_branches(&y0, hint);
     let r2 = problem.capture_radius * problem.capture_radius;
 
     let mut watches: Vec<Watch<'_, M>> = Vec::with_capacity(7);
@@ -396,11 +446,16 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
     if !opts.through_capture_sphere {
         watches.push(Watch::Capture { r2, offset });
     }
-    let mut events: Vec<&mut dyn EventFn<Augmented<N>>> = watches
-        .iter_mut()
-        .map(|w| w as &mut dyn EventFn<Augmented<N>>)
-        .collect();
-
+    let has_switch = Player::BOTH.iter().any(|&w| {
+        model
+            .control_switch(w, &y0[2 * w.index()], &y0[2 * w.index() + 1])
+            .is_some()
+    });
+    if has_switch {
+        for who in Player::BOTH {
+            watches.push(Watch::Switch { model, who });
+        }
+    }
     let mut inv = InvariantTracker::new(&terminal);
     let mut samples = Vec::new();
     let record = opts.record;
@@ -412,10 +467,12 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
     let mut entered = None;
     let mut prev_margin = 0.0;
     let mut last_good = (0.0, y0);
+    let last_h = core::cell::Cell::new(0.0);
     let watch_entry = opts.through_capture_sphere;
     let mut on_step = |s: &mut StepView<'_, Augmented<N>, MinimaxSystem<'_, M, N>>| {
         let (t, y) = (s.t(), *s.y());
         last_good = (t, y);
+        last_h.set((t - s.t_prev()).abs());
         let point = sample_sys.sample(t, &y);
         inv.add(&point);
         if watch_entry && entered.is_none() {
@@ -445,18 +502,63 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
         }
     };
 
-    let result = ode::integrate(
-        &mut sys,
-        0.0,
-        y0,
-        -problem.duration,
-        &opts.ode,
-        &mut events,
-        &mut on_step,
-    );
-    drop(events);
-    let entered = match (&result, opts.through_capture_sphere) {
-        (Ok(out), false) if matches!(out.stop, StopReason::Event { index } if index == watches.len() - 1) => {
+    // Integrate segment by segment: a control switch (kink) ends a segment and the
+    // integrator restarts there with the last step size, so that no step straddles it.
+    const MAX_SWITCHES: usize = 10_000;
+    let (mut t0, mut y_seg, mut ode_opts) = (0.0, y0, opts.ode);
+    let mut total = ode::Stats::default();
+    let mut switches = 0usize;
+    let result = loop {
+        let n_watch = if switches < MAX_SWITCHES {
+            watches.len()
+        } else {
+            watches.len() - 2 * usize::from(has_switch)
+        };
+        let mut events: Vec<&mut dyn EventFn<Augmented<N>>> = watches[..n_watch]
+            .iter_mut()
+            .map(|w| w as &mut dyn EventFn<Augmented<N>>)
+            .collect();
+        let r = ode::integrate(
+            &mut sys,
+            t0,
+            y_seg,
+            -problem.duration,
+            &ode_opts,
+            &mut events,
+            &mut on_step,
+        );
+        drop(events);
+        match r {
+            Ok(mut out) => {
+                total.n_rhs += out.stats.n_rhs;
+                total.n_accepted += out.stats.n_accepted;
+                total.n_rejected += out.stats.n_rejected;
+                if let StopReason::Event { index } = out.stop {
+                    if let Watch::Switch { who, .. } = watches[index] {
+                        switches += 1;
+                        (t0, y_seg) = (out.t, out.y);
+                        // The root is returned on the far side of the crossing, so the sign
+                        // there tells the new branch; flip the one that switched if zero.
+                        let mut hint = sys.branch;
+                        hint[who.index()] = hint[who.index()].map(|b| !b);
+                        sys.set_branches(&y_seg, hint);
+                        if last_h.get() > 0.0 {
+                            ode_opts.h_init = Some(last_h.get());
+                        }
+                        continue;
+                    }
+                }
+                out.stats = total;
+                break Ok(out);
+            }
+            Err(e) => break Err(e),
+        }
+    };
+    let entered = match &result {
+        Ok(out)
+            if matches!(out.stop, StopReason::Event { index }
+                if matches!(watches[index], Watch::Capture { .. })) =>
+        {
             Some(out.t)
         }
         _ => entered,
@@ -468,6 +570,7 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
                 StopReason::Reached => Stop::Completed,
                 StopReason::Event { index } => match &watches[index] {
                     Watch::Capture { .. } => Stop::EnteredCaptureSphere,
+                    Watch::Switch { .. } => unreachable!("switches restart the integrator"),
                     Watch::Domain { who, which, .. } => match which {
                         0 => Stop::MaxSpeed { player: *who },
                         1 => Stop::MinSpeed { player: *who },
@@ -484,7 +587,7 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
                     message: other.to_string(),
                 },
             };
-            (last_good.0, last_good.1, stop, ode::Stats::default())
+            (last_good.0, last_good.1, stop, total)
         }
     };
     let start = sys.sample(t_end, &y_end);
