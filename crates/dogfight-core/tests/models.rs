@@ -389,3 +389,32 @@ fn hamiltonian_parts_are_lambda_dot_f() {
     let vdot = a.k_t - a.k_d * (a.k_0 + a.k_i * u.cl * u.cl) * x[3] * x[3] - p.g * x[4].sin();
     assert!((f[3] - vdot).abs() < 1e-12);
 }
+
+/// The fused right-hand side of the standard model agrees with the composition of its
+/// parts, on both fixed branches and on the free law.
+#[test]
+fn standard_fused_minimax_rates_match_composition() {
+    let p = params();
+    let m = Standard::new(&p);
+    let mut rng = Rng::new(10);
+    for _ in 0..2000 {
+        let x = standard_state(&mut rng);
+        let mut l: [f64; 6] = costate(&mut rng);
+        l[3] *= 10f64.powf(rng.uniform(-5.0, -1.0));
+        for who in Player::BOTH {
+            for branch in [None, Some(true), Some(false)] {
+                let u = match branch {
+                    None => m.optimal_control(who, &x, &l),
+                    Some(s) => m.optimal_control_on_branch(who, &x, &l, s),
+                }
+                .unwrap();
+                let (f, r) = m.minimax_rates(who, &x, &l, branch);
+                let (f0, r0) = (m.dynamics(who, &x, &u), m.costate_rate(who, &x, &l, &u));
+                for i in 0..6 {
+                    assert!(rel(f[i], f0[i], 1e-6) < 1e-12, "{who} {branch:?} f{i}");
+                    assert!(rel(r[i], r0[i], 1e-6) < 1e-11, "{who} {branch:?} lambda{i}");
+                }
+            }
+        }
+    }
+}

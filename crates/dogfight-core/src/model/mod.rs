@@ -193,6 +193,31 @@ pub trait Model<const N: usize>: Clone + Send + Sync {
         self.optimal_control(who, x, lam)
     }
 
+    /// The right-hand side of one player's part of the minimax system: the state rate and
+    /// the costate rate under the optimal control, with the branch fixed where `branch` is
+    /// `Some` (see [`Model::optimal_control_on_branch`]) and the 0/0 at t_f resolved by the
+    /// limit. The default composes the methods above; models may fuse them for speed (tested
+    /// to agree).
+    #[inline]
+    fn minimax_rates(
+        &self,
+        who: Player,
+        x: &[f64; N],
+        lam: &[f64; N],
+        branch: Option<bool>,
+    ) -> ([f64; N], [f64; N]) {
+        let at_tf = lam[self.control_costates()].iter().all(|&l| l == 0.0);
+        let u = match branch {
+            Some(sat) if !at_tf => self.optimal_control_on_branch(who, x, lam, sat),
+            _ => self.optimal_control_limit(who, x, lam),
+        }
+        .unwrap_or_default();
+        (
+            self.dynamics(who, x, &u),
+            self.costate_rate(who, x, lam, &u),
+        )
+    }
+
     /// Indices of the costates that multiply the controls (V, gamma, chi or the velocity
     /// costates). They vanish at t_f (Eqs 4-61..4-63, 5-40..5-41, 6-50..6-52).
     fn control_costates(&self) -> core::ops::Range<usize> {

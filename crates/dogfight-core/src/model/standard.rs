@@ -127,6 +127,65 @@ impl Model<6> for Standard {
         self.lift(who, x, l, Some(saturated))
     }
 
+    /// Fused Eqs (3-14)..(3-19), (4-45)..(4-50) and the optimal lift: the trigonometric
+    /// functions of gamma and chi are taken once and the lift enters through
+    /// w = C_L (cos mu, sin mu), without forming mu.
+    #[inline]
+    fn minimax_rates(
+        &self,
+        who: Player,
+        x: &[f64; 6],
+        l: &[f64; 6],
+        branch: Option<bool>,
+    ) -> ([f64; 6], [f64; 6]) {
+        let (lx, ly, lz, lv, lg, lc) = (l[0], l[1], l[2], l[3], l[4], l[5]);
+        if lv == 0.0 && lg == 0.0 && lc == 0.0 {
+            // t_f: the limit of the controls (rare; the general path).
+            let u = self.optimal_control_limit(who, x, l).unwrap_or_default();
+            return (self.dynamics(who, x, &u), self.costate_rate(who, x, l, &u));
+        }
+        let ac = self.ac(who);
+        let g = self.g;
+        let (v, gamma, chi) = (x[3], x[4], x[5]);
+        let (sg, cg) = gamma.sin_cos();
+        let (sc, cc) = chi.sin_cos();
+        let (a, b) = (lg, lc / cg);
+        let rho = (a * a + b * b).sqrt();
+        let sign = who.sign();
+        let interior = || rho / (2.0 * lv.abs() * ac.k_i * v);
+        let c = match branch {
+            None if sign * lv < 0.0 => interior().min(ac.cl_max),
+            None | Some(true) => ac.cl_max,
+            Some(false) => interior(),
+        };
+        // w = C_L (cos mu, sin mu) = c * (direction of -sign (a, b)).
+        let (wc, ws) = if rho == 0.0 {
+            (c, 0.0)
+        } else {
+            let k = -sign * c / rho;
+            (k * a, k * b)
+        };
+        let cl2 = c * c;
+        let cd = ac.k_0 + ac.k_i * cl2;
+        let (vcg, vsg) = (v * cg, v * sg);
+        let f = [
+            vcg * cc,
+            vcg * sc,
+            vsg,
+            ac.k_t - ac.k_d * cd * v * v - g * sg,
+            ac.k_d * v * wc - g * cg / v,
+            ac.k_d * v * ws / cg,
+        ];
+        let lam_v = -(lx * cg * cc + ly * cg * sc + lz * sg - 2.0 * lv * ac.k_d * cd * v
+            + lg * (ac.k_d * wc + g * cg / (v * v))
+            + lc * ac.k_d * ws / cg);
+        let lam_gamma = lx * vsg * cc + ly * vsg * sc - lz * vcg + lv * g * cg
+            - lg * g * sg / v
+            - lc * ac.k_d * v * ws * sg / (cg * cg);
+        let lam_chi = lx * vcg * sc - ly * vcg * cc;
+        (f, [0.0, 0.0, 0.0, lam_v, lam_gamma, lam_chi])
+    }
+
     fn max_force(&self, who: Player, x: &[f64; 6]) -> f64 {
         let a = self.ac(who);
         a.k_d * x[3] * x[3] * a.cl_max

@@ -356,13 +356,13 @@ impl<M: Model<N>, const N: usize> MinimaxSystem<'_, M, N> {
 impl<M: Model<N>, const N: usize> OdeSystem<Augmented<N>> for MinimaxSystem<'_, M, N> {
     #[inline]
     fn rhs(&mut self, _t: f64, y: &Augmented<N>, dy: &mut Augmented<N>) {
-        let m = self.model;
-        let u = self.controls(y);
         for who in Player::BOTH {
             let i = who.index();
-            let (x, lam) = (&y[2 * i], &y[2 * i + 1]);
-            dy[2 * i] = m.dynamics(who, x, &u[i]);
-            dy[2 * i + 1] = m.costate_rate(who, x, lam, &u[i]);
+            let (f, l) = self
+                .model
+                .minimax_rates(who, &y[2 * i], &y[2 * i + 1], self.branch[i]);
+            dy[2 * i] = f;
+            dy[2 * i + 1] = l;
         }
     }
 }
