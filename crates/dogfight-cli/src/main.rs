@@ -102,6 +102,10 @@ struct BackwardArgs {
     /// Record the CSV every DT seconds (dense output) instead of at every integrator step.
     #[arg(long, value_name = "DT", allow_hyphen_values = true)]
     sample_dt: Option<f64>,
+    /// Integrate on when the path passes inside the capture sphere (as the thesis's figures
+    /// do) instead of stopping there; the entry time is reported either way.
+    #[arg(long)]
+    through_capture_sphere: bool,
     /// Print one JSON object to stdout.
     #[arg(long)]
     json: bool,
@@ -203,6 +207,7 @@ fn cmd_backward(a: BackwardArgs) -> Result<()> {
     if let Some(dt) = a.sample_dt {
         job.options.record = Record::Every(dt);
     }
+    job.options.through_capture_sphere |= a.through_capture_sphere;
     let out = Outputs {
         csv: a.csv.as_deref(),
         json: a.json,

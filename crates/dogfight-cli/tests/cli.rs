@@ -302,3 +302,31 @@ fn runs_command_covers_all_thesis_runs() {
         }
     }
 }
+
+#[test]
+fn capture_sphere_reentry_is_reported() {
+    let run1 = "1200,.001,.001,.001,1100,-.001,-.001";
+    let base = [
+        "backward",
+        "--model",
+        "vectogram",
+        "--terminal",
+        run1,
+        "--duration",
+        "10",
+        "--json",
+    ];
+    let o = dogfight(&base);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["stop"], "entered_capture_sphere");
+    let d = v["duration"].as_f64().unwrap();
+    assert!((d - 5.798).abs() < 1e-3, "{d}");
+    let mut through = base.to_vec();
+    through.push("--through-capture-sphere");
+    let o = dogfight(&through);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["stop"], "completed");
+    let e = v["entered_capture_sphere"].as_f64().unwrap();
+    assert!((e + d).abs() < 1e-9, "{e} vs {d}");
+}

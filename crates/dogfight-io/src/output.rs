@@ -37,6 +37,7 @@ pub fn backward_json<const N: usize, M: Model<N>>(
         "duration": sol.duration,
         "stop": sol.stop.name(),
         "stop_detail": sol.stop.to_string(),
+        "entered_capture_sphere": sol.entered_capture_sphere,
         "terminal": terminal.map(|t| t.to_array().to_vec()),
         "start": players_json(model, &sol.start),
         "terminal_state": players_json(model, &sol.terminal),
