@@ -214,6 +214,17 @@ fn agrees(thesis: Option<f64>, ours: Option<f64>, tol: f64) -> bool {
     }
 }
 
+/// A markdown table of capture times, one row per run and one column per setting.
+fn capture_table(rep: &mut String, columns: &[String], rows: &[Vec<Option<f64>>]) -> Result<()> {
+    writeln!(rep, "| run | {} |", columns.join(" | "))?;
+    writeln!(rep, "|---|{}", "---|".repeat(columns.len()))?;
+    for (i, row) in rows.iter().enumerate() {
+        let cells: Vec<String> = row.iter().map(|c| fmt_capture(*c)).collect();
+        writeln!(rep, "| {} | {} |", i + 1, cells.join(" | "))?;
+    }
+    Ok(())
+}
+
 /// Runs the reproduction.
 pub fn run(a: ReproduceArgs) -> Result<()> {
     let dir = &a.out;
@@ -467,44 +478,16 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
 
     writeln!(rep, "\n## Sensitivity of the pseudo-law Values\n")?;
     writeln!(rep, "Update interval dt (C_Lmax = 0.75):\n")?;
-    writeln!(
-        rep,
-        "| run | {} |",
-        DTS.map(|d| format!("dt = {d}")).join(" | ")
-    )?;
-    writeln!(rep, "|---|---|---|---|---|")?;
-    for (i, row) in dt_rows.iter().enumerate() {
-        writeln!(
-            rep,
-            "| {} | {} |",
-            i + 1,
-            row.iter()
-                .map(|c| fmt_capture(*c))
-                .collect::<Vec<_>>()
-                .join(" | ")
-        )?;
-    }
+    capture_table(&mut rep, &DTS.map(|d| format!("dt = {d}")), &dt_rows)?;
     writeln!(
         rep,
         "\nC_Lmax of both aircraft (backward start states recomputed, dt = 0.01):\n"
     )?;
-    writeln!(
-        rep,
-        "| run | {} |",
-        CLMAXES.map(|c| format!("C_Lmax = {c}")).join(" | ")
+    capture_table(
+        &mut rep,
+        &CLMAXES.map(|c| format!("C_Lmax = {c}")),
+        &cl_rows,
     )?;
-    writeln!(rep, "|---|---|---|---|---|")?;
-    for (i, row) in cl_rows.iter().enumerate() {
-        writeln!(
-            rep,
-            "| {} | {} |",
-            i + 1,
-            row.iter()
-                .map(|c| fmt_capture(*c))
-                .collect::<Vec<_>>()
-                .join(" | ")
-        )?;
-    }
     writeln!(rep, "\nThe pseudo law without the validity condition R + D tau^2/2 > 0 (smallest positive root taken whatever its sign of R + D tau^2/2):\n")?;
     writeln!(rep, "| run | thesis | ours, with the condition | ours, without | time-to-go at start, without |")?;
     writeln!(rep, "|---|---|---|---|---|")?;

@@ -1,41 +1,11 @@
 //! The command line itself: the JSON contract, scenario files, and bad input (one-line error
 //! naming the field, non-zero exit, no panic).
 
-use std::process::{Command, Output};
+mod common;
 
-fn dogfight(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dogfight"))
-        .args(args)
-        .output()
-        .expect("run dogfight")
-}
+use common::{assert_bad_input, dogfight, stderr};
 
 const RUN2: &str = "1200,.001,.001,.001,1100,.1,.1";
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// Asserts a clean failure: exit code 2, exactly one line on stderr containing `needle`, no
-/// panic message.
-fn assert_bad_input(args: &[&str], needle: &str) {
-    let o = dogfight(args);
-    let err = stderr(&o);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{args:?}: exit {:?}, stderr {err}",
-        o.status
-    );
-    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: not one line: {err}"
-    );
-    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
-    assert!(o.stdout.is_empty(), "{args:?}: printed to stdout on error");
-}
 
 #[test]
 fn backward_json_contract() {

@@ -1,42 +1,10 @@
 //! `simulate` and `reproduce` on the command line: the JSON contract, the example scenarios,
 //! and bad input.
 
+mod common;
+
+use common::{assert_bad_input, dogfight, stderr};
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn dogfight(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dogfight"))
-        .args(args)
-        .current_dir(workspace())
-        .output()
-        .expect("run dogfight")
-}
-
-fn workspace() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn assert_bad_input(args: &[&str], needle: &str) {
-    let o = dogfight(args);
-    let err = stderr(&o);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{args:?}: exit {:?}, stderr {err}",
-        o.status
-    );
-    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: not one line: {err}"
-    );
-    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
-}
 
 fn backward_json(dir: &std::path::Path, run: usize) -> PathBuf {
     let o = dogfight(&[

@@ -30,14 +30,21 @@ impl Standard {
         &self.aircraft[who.index()]
     }
 
-    /// The lift of [`Model::optimal_control`]; `branch` Some(saturated) fixes the branch
-    /// (interior: the stationary |C_L| unclipped; saturated: C_Lmax).
+    /// The optimal lift as magnitude |C_L| and unit direction of w = C_L (cos mu, sin mu)
+    /// (see [`Model::optimal_control`]), or `None` for 0/0. `branch` Some(saturated) fixes
+    /// the branch (interior: the stationary |C_L| unclipped; saturated: C_Lmax).
     #[inline]
-    fn lift(&self, who: Player, x: &[f64; 6], l: &[f64; 6], branch: Option<bool>) -> Option<Lift> {
+    fn lift_vector(
+        &self,
+        who: Player,
+        v: f64,
+        cos_gamma: f64,
+        l: &[f64; 6],
+        branch: Option<bool>,
+    ) -> Option<(f64, [f64; 2])> {
         let ac = self.ac(who);
-        let (v, cg) = (x[3], x[4].cos());
-        let (lv, a, b) = (l[3], l[4], l[5] / cg);
-        let rho = a.hypot(b);
+        let (lv, a, b) = (l[3], l[4], l[5] / cos_gamma);
+        let rho = (a * a + b * b).sqrt();
         if rho == 0.0 && lv == 0.0 {
             return None;
         }
@@ -46,15 +53,20 @@ impl Standard {
         // H is convex (pursuer) / concave (evader) in |w| when sign * lambda_V < 0.
         let c = match branch {
             None if sign * lv < 0.0 => interior().min(ac.cl_max),
-            None => ac.cl_max,
-            Some(true) => ac.cl_max,
+            None | Some(true) => ac.cl_max,
             Some(false) => interior(),
         };
         if rho == 0.0 {
             // Direction immaterial: H does not depend on it.
-            return Some(Lift { cl: c, mu: 0.0 });
+            return Some((c, [1.0, 0.0]));
         }
-        Some(lift_from_direction(c, [-sign * a / rho, -sign * b / rho]))
+        Some((c, [-sign * a / rho, -sign * b / rho]))
+    }
+
+    #[inline]
+    fn lift(&self, who: Player, x: &[f64; 6], l: &[f64; 6], branch: Option<bool>) -> Option<Lift> {
+        self.lift_vector(who, x[3], x[4].cos(), l, branch)
+            .map(|(c, d)| lift_from_direction(c, d))
     }
 }
 
@@ -149,22 +161,11 @@ impl Model<6> for Standard {
         let (v, gamma, chi) = (x[3], x[4], x[5]);
         let (sg, cg) = gamma.sin_cos();
         let (sc, cc) = chi.sin_cos();
-        let (a, b) = (lg, lc / cg);
-        let rho = (a * a + b * b).sqrt();
-        let sign = who.sign();
-        let interior = || rho / (2.0 * lv.abs() * ac.k_i * v);
-        let c = match branch {
-            None if sign * lv < 0.0 => interior().min(ac.cl_max),
-            None | Some(true) => ac.cl_max,
-            Some(false) => interior(),
-        };
-        // w = C_L (cos mu, sin mu) = c * (direction of -sign (a, b)).
-        let (wc, ws) = if rho == 0.0 {
-            (c, 0.0)
-        } else {
-            let k = -sign * c / rho;
-            (k * a, k * b)
-        };
+        let (c, d) = self
+            .lift_vector(who, v, cg, l, branch)
+            .unwrap_or((0.0, [1.0, 0.0]));
+        // w = C_L (cos mu, sin mu).
+        let (wc, ws) = (c * d[0], c * d[1]);
         let cl2 = c * c;
         let cd = ac.k_0 + ac.k_i * cl2;
         let (vcg, vsg) = (v * cg, v * sg);
