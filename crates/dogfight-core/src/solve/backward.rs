@@ -339,6 +339,20 @@ impl<M: Model<N>, const N: usize> MinimaxSystem<'_, M, N> {
         }
     }
 
+    /// H_P and H_E at `y` under the optimal controls (the fused right-hand side; cheaper
+    /// than [`MinimaxSystem::sample`], which also forms the controls for output).
+    #[inline]
+    pub fn hamiltonian_parts(&self, y: &Augmented<N>) -> (f64, f64) {
+        let part = |who: Player| {
+            let i = who.index();
+            let (f, _) = self
+                .model
+                .minimax_rates(who, &y[2 * i], &y[2 * i + 1], None);
+            f.iter().zip(&y[2 * i + 1]).map(|(a, b)| a * b).sum::<f64>()
+        };
+        (part(Player::Pursuer), part(Player::Evader))
+    }
+
     /// The full sample at (t, y).
     pub fn sample(&self, t: f64, y: &Augmented<N>) -> Sample<N> {
         let u = self.controls(y);
@@ -473,8 +487,8 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
         let (t, y) = (s.t(), *s.y());
         last_good = (t, y);
         last_h.set((t - s.t_prev()).abs());
-        let point = sample_sys.sample(t, &y);
-        inv.add(&point);
+        let (h_p, h_e) = sample_sys.hamiltonian_parts(&y);
+        inv.add(h_p, h_e);
         if watch_entry && entered.is_none() {
             let margin = capture_margin(&y, r2) - offset;
             if prev_margin > 0.0 && margin <= 0.0 {
@@ -486,7 +500,7 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
         }
         match record {
             Record::Ends => {}
-            Record::Steps => samples.push(point),
+            Record::Steps => samples.push(sample_sys.sample(t, &y)),
             Record::Every(dt) => {
                 // Grid points -k dt inside the step just taken (t decreasing).
                 loop {
@@ -591,7 +605,7 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
         }
     };
     let start = sys.sample(t_end, &y_end);
-    inv.add(&start);
+    inv.add(start.h_p, start.h_e);
     match record {
         Record::Ends => samples.extend([terminal, start]),
         _ => {
@@ -630,15 +644,15 @@ impl InvariantTracker {
         }
     }
 
-    fn add<const N: usize>(&mut self, s: &Sample<N>) {
+    fn add(&mut self, h_p: f64, h_e: f64) {
         let o = &mut self.out;
-        o.hamiltonian_max_abs = o.hamiltonian_max_abs.max(s.hamiltonian().abs());
+        o.hamiltonian_max_abs = o.hamiltonian_max_abs.max((1.0 + h_p + h_e).abs());
         o.pursuer_hamiltonian_drift = o
             .pursuer_hamiltonian_drift
-            .max((s.h_p - self.h_p0).abs() / self.h_p0.abs().max(1.0));
+            .max((h_p - self.h_p0).abs() / self.h_p0.abs().max(1.0));
         o.evader_hamiltonian_drift = o
             .evader_hamiltonian_drift
-            .max((s.h_e - self.h_e0).abs() / self.h_e0.abs().max(1.0));
+            .max((h_e - self.h_e0).abs() / self.h_e0.abs().max(1.0));
     }
 
     fn result(&self) -> Invariants {
