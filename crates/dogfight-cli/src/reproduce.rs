@@ -584,8 +584,9 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
     writeln!(
         rep,
         "- Likely reasons for the differences that remain: C_Lmax and g are not printed (the \
-         C_Lmax table shows how strongly Runs 2 and 3 depend on it: Run 3 in particular passes \
-         within a few feet of the capture sphere); the thesis's update interval and integrator \
+         C_Lmax table shows how strongly Runs 2 and 3 depend on it; in the thesis Run 3's closest \
+         approach is only 14 ft outside the sphere, so small changes flip it between capture and \
+         escape); the thesis's update interval and integrator \
          are not stated (the dt table); the start states come from our backward integration, \
          which agrees with an independent SciPy integration to about 1e-9 relative, but the \
          thesis's own backward paths were integrated with 1971 tolerances; and the thesis reports \
