@@ -20,6 +20,7 @@ use dogfight_io::initial::read_initial;
 use dogfight_io::output;
 use dogfight_io::scenario::{BackwardScenario, Scenario};
 
+mod plot_cmd;
 mod reproduce;
 
 #[derive(Parser)]
@@ -44,6 +45,9 @@ enum Command {
     Simulate(SimulateArgs),
     /// The main job: Chapter VII reproduced, with the thesis's numbers beside ours.
     Reproduce(reproduce::ReproduceArgs),
+    /// A figure in the style of the thesis's Appendix C (SVG or PNG) from a CSV of `backward
+    /// --csv` or `simulate --csv`: the 3-D paths projected, ground tracks, extents, legend.
+    Plot(plot_cmd::PlotArgs),
 }
 
 #[derive(clap::Args)]
@@ -153,6 +157,7 @@ fn main() -> ExitCode {
         Command::Runs(a) => cmd_runs(a),
         Command::Simulate(a) => cmd_simulate(a),
         Command::Reproduce(a) => reproduce::run(a),
+        Command::Plot(a) => plot_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

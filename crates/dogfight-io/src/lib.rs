@@ -4,6 +4,7 @@
 
 pub mod initial;
 pub mod output;
+pub mod plot;
 pub mod scenario;
 
 pub use scenario::{BackwardScenario, Scenario, ScenarioError};
