@@ -76,6 +76,20 @@ struct BackwardRow {
     rhs_evaluations: usize,
 }
 
+/// 10 s backward with `model`, the path written to `csv`, its summary row returned.
+fn backward_run<const N: usize, M: Model<N>>(
+    model: M,
+    terminal: dogfight_core::TerminalState,
+    capture_radius: f64,
+    options: BackwardOptions,
+    csv: &Path,
+) -> Result<BackwardRow> {
+    let problem = BackwardProblem::new(model, terminal, capture_radius, 10.0, options)?;
+    let sol = backward::solve(&problem);
+    write_csv(csv, problem.model(), &sol)?;
+    Ok(backward_row::<N, M>(&sol))
+}
+
 fn backward_row<const N: usize, M: Model<N>>(sol: &BackwardSolution<N>) -> BackwardRow {
     BackwardRow {
         model: M::NAME,
@@ -251,33 +265,24 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
             through_capture_sphere: true,
             ..Default::default()
         };
-        let mut rows = Vec::new();
-        {
-            let m = Standard::new(&params);
-            let sol = backward::solve(&BackwardProblem::new(m.clone(), t, r, 10.0, through)?);
-            write_csv(
-                &dir.join(format!("backward/run{}_standard.csv", run + 1)),
-                &m,
-                &sol,
-            )?;
-            rows.push(backward_row::<6, Standard>(&sol));
-            let m = ZeroG::from_terminal(&params, &t);
-            let sol = backward::solve(&BackwardProblem::new(m.clone(), t, r, 10.0, through)?);
-            write_csv(
-                &dir.join(format!("backward/run{}_zero-g.csv", run + 1)),
-                &m,
-                &sol,
-            )?;
-            rows.push(backward_row::<5, ZeroG>(&sol));
-            let m = Vectogram::from_terminal(&params, &t);
-            let sol = backward::solve(&BackwardProblem::new(m.clone(), t, r, 10.0, through)?);
-            write_csv(
-                &dir.join(format!("backward/run{}_vectogram.csv", run + 1)),
-                &m,
-                &sol,
-            )?;
-            rows.push(backward_row::<6, Vectogram>(&sol));
-        }
+        let csv = |model: &str| dir.join(format!("backward/run{}_{model}.csv", run + 1));
+        let rows = vec![
+            backward_run(Standard::new(&params), t, r, through, &csv(Standard::NAME))?,
+            backward_run(
+                ZeroG::from_terminal(&params, &t),
+                t,
+                r,
+                through,
+                &csv(ZeroG::NAME),
+            )?,
+            backward_run(
+                Vectogram::from_terminal(&params, &t),
+                t,
+                r,
+                through,
+                &csv(Vectogram::NAME),
+            )?,
+        ];
         backward_rows.push(rows.clone());
 
         let case = standard_case(&params, run)?;
