@@ -20,6 +20,7 @@ use dogfight_io::initial::read_initial;
 use dogfight_io::output;
 use dogfight_io::scenario::{BackwardScenario, Scenario};
 
+mod figures;
 mod plot_cmd;
 mod reproduce;
 

@@ -598,6 +598,17 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
          its numbers to one decimal."
     )?;
 
+    let figs = crate::figures::write_figures(dir, r)?;
+    writeln!(rep, "\n## Figures\n")?;
+    writeln!(
+        rep,
+        "Every figure of Appendix C (Figs 3-30) is drawn from the CSV files above into \
+         `figures/` as SVG and PNG, and shown in `index.html`:\n"
+    )?;
+    for f in &figs {
+        writeln!(rep, "- [{}](figures/{}.png)", f.caption, f.stem)?;
+    }
+    crate::figures::write_index(dir, &rep, &figs)?;
     std::fs::write(dir.join("report.md"), &rep)
         .with_context(|| dir.join("report.md").display().to_string())?;
     let results = json!({
@@ -617,9 +628,11 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
         .with_context(|| path.display().to_string())?;
     print!("{rep}");
     eprintln!(
-        "wrote {}, {} and CSV files under {}",
+        "wrote {}, {}, {} and {} figures, with CSV files, under {}",
+        dir.join("index.html").display(),
         dir.join("report.md").display(),
         path.display(),
+        figs.len(),
         dir.display()
     );
     Ok(())

@@ -272,4 +272,43 @@ fn reproduce_writes_report_and_results() {
     assert!((cl.abs() - 0.75).abs() < 1e-12, "{cl}");
     assert!(dir.path().join("forward/run3_pseudo.csv").exists());
     assert!(dir.path().join("backward/run2_vectogram.csv").exists());
+    // Every figure of Appendix C (Figs 3-30), as SVG and PNG, named after the thesis's figure,
+    // listed in index.html with its caption and inlined there.
+    let figs: Vec<String> = std::fs::read_dir(dir.path().join("figures"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    let index = std::fs::read_to_string(dir.path().join("index.html")).unwrap();
+    for n in 3..=30 {
+        let prefix = format!("fig{n:02}_");
+        for ext in ["svg", "png"] {
+            assert!(
+                figs.iter()
+                    .any(|f| f.starts_with(&prefix) && f.ends_with(ext)),
+                "figure {n} .{ext} missing"
+            );
+        }
+        assert!(
+            index.contains(&format!("<figure id=\"fig{n}\">")),
+            "figure {n} not in index.html"
+        );
+        assert!(
+            index.contains(&format!("Figure {n}. ")),
+            "caption {n} not in index.html"
+        );
+    }
+    assert_eq!(index.matches("<svg").count(), 28);
+    assert!(index.contains("<table>"), "report tables rendered");
+    assert!(index.contains(
+        "Pseudo Controls with Standard Dynamics, Real Space, Run 4. Capture takes 10.1 secs"
+    ));
+    let png = std::fs::read(
+        dir.path().join("figures").join(
+            figs.iter()
+                .find(|f| f.starts_with("fig30_") && f.ends_with("png"))
+                .unwrap(),
+        ),
+    )
+    .unwrap();
+    assert_eq!(&png[1..4], b"PNG");
 }
