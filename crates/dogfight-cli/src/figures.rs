@@ -85,8 +85,7 @@ pub fn write_figures(dir: &Path, capture_radius: f64) -> Result<Vec<FigureFile>>
     let out = dir.join("figures");
     std::fs::create_dir_all(&out).with_context(|| out.display().to_string())?;
     let mut figs = Vec::new();
-    for run in 0..4 {
-        let s = THESIS_RUNS[run];
+    for (run, s) in THESIS_RUNS.iter().enumerate() {
         for (offset, csv, model, title, space) in layout(run) {
             let number = 3 + 7 * run + offset;
             let path = dir.join(&csv);
