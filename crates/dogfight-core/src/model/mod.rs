@@ -403,3 +403,19 @@ impl LiftModel<5> for ZeroG {
         &self.aircraft[who.index()]
     }
 }
+
+/// Relative position r = r_E - r_P and velocity v = v_E - v_P (Eqs 6-73, 6-74) of the
+/// pursuer's state `xp` and the evader's `xe`.
+#[inline]
+pub fn relative<M: Model<N>, const N: usize>(
+    model: &M,
+    xp: &[f64; N],
+    xe: &[f64; N],
+) -> ([f64; 3], [f64; 3]) {
+    let p = model.kinematics(Player::Pursuer, xp);
+    let e = model.kinematics(Player::Evader, xe);
+    (
+        crate::game::sub(&e.pos, &p.pos),
+        crate::game::sub(&e.vel, &p.vel),
+    )
+}

@@ -23,7 +23,6 @@
 use serde::Serialize;
 
 use crate::error::{positive, Error};
-use crate::game::sub;
 use crate::model::{dot3, Control, Flight, Model};
 use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
 use crate::quartic::time_to_go;
@@ -216,9 +215,7 @@ impl<M: Model<N>, const N: usize> EngageProblem<M, N> {
 type Pair<const N: usize> = [[f64; N]; 2];
 
 fn relative<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>) -> ([f64; 3], [f64; 3]) {
-    let p = m.kinematics(Player::Pursuer, &y[0]);
-    let e = m.kinematics(Player::Evader, &y[1]);
-    (sub(&e.pos, &p.pos), sub(&e.vel, &p.vel))
+    crate::model::relative(m, &y[0], &y[1])
 }
 
 fn range<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>) -> f64 {

@@ -44,12 +44,7 @@ impl<M: Model<N>, const N: usize> Observation<'_, M, N> {
     /// Relative position r = r_E - r_P and velocity v = v_E - v_P (Eqs 6-73, 6-74).
     pub fn relative(&self) -> ([f64; 3], [f64; 3]) {
         let (p, e) = self.states();
-        let kp = self.model.kinematics(Player::Pursuer, p);
-        let ke = self.model.kinematics(Player::Evader, e);
-        (
-            crate::game::sub(&ke.pos, &kp.pos),
-            crate::game::sub(&ke.vel, &kp.vel),
-        )
+        crate::model::relative(self.model, p, e)
     }
 }
 
