@@ -16,10 +16,12 @@ use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem};
 use dogfight_core::strategy::{self, open_loop::OpenLoop, Strategy};
 use dogfight_core::Flight;
 use dogfight_core::{GameParams, TerminalParams};
+use dogfight_io::acmi::Track;
 use dogfight_io::initial::read_initial;
 use dogfight_io::output;
 use dogfight_io::scenario::{BackwardScenario, Scenario};
 
+mod acmi_out;
 mod figures;
 mod plot_cmd;
 mod reproduce;
@@ -79,6 +81,8 @@ struct SimulateArgs {
     /// Write one row per update as CSV.
     #[arg(long)]
     csv: Option<PathBuf>,
+    #[command(flatten)]
+    acmi: acmi_out::AcmiArgs,
     /// Print one JSON object to stdout.
     #[arg(long)]
     json: bool,
@@ -111,6 +115,8 @@ struct BackwardArgs {
     /// do) instead of stopping there; the entry time is reported either way.
     #[arg(long)]
     through_capture_sphere: bool,
+    #[command(flatten)]
+    acmi: acmi_out::AcmiArgs,
     /// Print one JSON object to stdout.
     #[arg(long)]
     json: bool,
@@ -214,8 +220,10 @@ fn cmd_backward(a: BackwardArgs) -> Result<()> {
         job.options.record = Record::Every(dt);
     }
     job.options.through_capture_sphere |= a.through_capture_sphere;
+    a.acmi.options()?;
     let out = Outputs {
         csv: a.csv.as_deref(),
+        acmi: &a.acmi,
         json: a.json,
     };
     match job.model {
@@ -236,6 +244,7 @@ fn cmd_backward(a: BackwardArgs) -> Result<()> {
 
 struct Outputs<'a> {
     csv: Option<&'a Path>,
+    acmi: &'a acmi_out::AcmiArgs,
     json: bool,
 }
 
@@ -266,6 +275,11 @@ fn run_backward<const N: usize, M: Model<N>>(
     if let Some(path) = out.csv {
         write_csv(path, model, &sol)?;
     }
+    let label = format!("{} backward", M::NAME);
+    out.acmi.write(
+        &[Track::from_backward(model, &label, &sol)],
+        &format!("dogfight: minimax path, S = {:?}", job.terminal.to_array()),
+    )?;
     if out.json {
         let v = output::backward_json(model, Some(&job.terminal), &sol);
         println!("{}", serde_json::to_string_pretty(&v)?);
@@ -400,6 +414,7 @@ fn cmd_simulate(a: SimulateArgs) -> Result<()> {
     opts.ode.rtol = scenario.backward_options().ode.rtol;
     opts.ode.atol = scenario.backward_options().ode.atol;
     opts.validate().map_err(usage)?;
+    a.acmi.options()?;
     let ctx = SimContext {
         flights: init.flights,
         params,
@@ -408,6 +423,7 @@ fn cmd_simulate(a: SimulateArgs) -> Result<()> {
         opts,
         names: [pursuer, evader],
         csv: a.csv,
+        acmi: a.acmi,
         json: a.json,
     };
     // The terminal speeds fix the zero-g speeds and the vectogram force when known.
@@ -442,6 +458,7 @@ struct SimContext {
     opts: EngageOptions,
     names: [String; 2],
     csv: Option<PathBuf>,
+    acmi: acmi_out::AcmiArgs,
     json: bool,
 }
 
@@ -484,6 +501,12 @@ fn simulate_with<const N: usize, M: Model<N> + 'static>(
         output::write_engage_csv(BufWriter::new(file), problem.model(), &sol)
             .with_context(|| format!("writing {}", path.display()))?;
     }
+    let names = [ctx.names[0].as_str(), ctx.names[1].as_str()];
+    let label = format!("{} vs {}", names[0], names[1]);
+    ctx.acmi.write(
+        &[Track::from_engage(problem.model(), &label, names, &sol)],
+        &format!("dogfight: {label} ({} model)", M::NAME),
+    )?;
     if ctx.json {
         let v = output::engage_json(&sol, M::NAME, &ctx.names[0], &ctx.names[1], ctx.opts.dt);
         println!("{}", serde_json::to_string_pretty(&v)?);

@@ -30,6 +30,10 @@ pub struct ReproduceArgs {
     /// Output directory (results.json, report.md, CSV files).
     #[arg(long, default_value = "out")]
     out: PathBuf,
+    /// Also write the four Ch. VII engagements (pseudo vs pseudo, Runs 1-4, side by side
+    /// 50,000 ft apart) as one Tacview recording.
+    #[command(flatten)]
+    acmi: crate::acmi_out::AcmiArgs,
 }
 
 /// The thesis's Values with the pseudo law (Ch. VII): None = no capture.
@@ -242,6 +246,8 @@ fn capture_table(rep: &mut String, columns: &[String], rows: &[Vec<Option<f64>>]
 /// Runs the reproduction.
 pub fn run(a: ReproduceArgs) -> Result<()> {
     let dir = &a.out;
+    a.acmi.options()?;
+    let mut acmi_tracks = Vec::new();
     for sub in ["backward", "forward"] {
         std::fs::create_dir_all(dir.join(sub))
             .with_context(|| format!("--out {}", dir.display()))?;
@@ -289,6 +295,14 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
         let mut forwards = Vec::new();
         for v in [Variant::Pseudo, Variant::Bang, Variant::Energy] {
             let (f, sol) = fly(&case, Pseudo::new(v), 0.01, r)?;
+            if v == Variant::Pseudo {
+                acmi_tracks.push(dogfight_io::acmi::Track::from_engage(
+                    &case.model,
+                    &format!("Run {}", run + 1),
+                    ["pseudo", "pseudo"],
+                    &sol,
+                ));
+            }
             let path = dir.join(format!("forward/run{}_{}.csv", run + 1, f.law));
             let file = File::create(&path).with_context(|| path.display().to_string())?;
             output::write_engage_csv(BufWriter::new(file), &case.model, &sol)?;
@@ -626,6 +640,10 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
     let path = dir.join("results.json");
     std::fs::write(&path, serde_json::to_string_pretty(&results)?)
         .with_context(|| path.display().to_string())?;
+    a.acmi.write(
+        &acmi_tracks,
+        "dogfight: Ch. VII Runs 1-4, pseudo-optimal vs pseudo-optimal",
+    )?;
     print!("{rep}");
     eprintln!(
         "wrote {}, {}, {} and {} figures, with CSV files, under {}",

@@ -300,3 +300,72 @@ fn capture_sphere_reentry_is_reported() {
     let e = v["entered_capture_sphere"].as_f64().unwrap();
     assert!((e + d).abs() < 1e-9, "{e} vs {d}");
 }
+
+#[test]
+fn acmi_export_from_backward_and_simulate() {
+    let dir = tempfile::tempdir().unwrap();
+    let b = dir.path().join("b.acmi");
+    let json = dir.path().join("run1.json");
+    let o = dogfight(&[
+        "backward",
+        "--scenario",
+        "examples/run1.toml",
+        "--json",
+        "--acmi",
+        b.to_str().unwrap(),
+        "--acmi-latitude",
+        "-45.5",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    std::fs::write(&json, &o.stdout).unwrap();
+    let text = std::fs::read_to_string(&b).unwrap();
+    assert!(text.starts_with("FileType=text/acmi/tacview\nFileVersion=2.2\n"));
+    assert!(text.contains("0,ReferenceLatitude=-45.5\n"));
+    // Played forwards from the start: the first frame is 0, the last the capture at 10 s.
+    let frames: Vec<&str> = text.lines().filter(|l| l.starts_with('#')).collect();
+    assert_eq!(frames.first(), Some(&"#0"));
+    assert_eq!(frames.last(), Some(&"#10"));
+    assert!(text.contains("0,Event=Bookmark|1|2|standard backward: capture at 10.0000 s"));
+
+    let s = dir.path().join("s.acmi");
+    let o = dogfight(&[
+        "simulate",
+        "--initial",
+        json.to_str().unwrap(),
+        "--pursuer",
+        "pseudo",
+        "--evader",
+        "pseudo",
+        "--json",
+        "--acmi",
+        s.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let tc = v["capture_time"].as_f64().unwrap();
+    let text = std::fs::read_to_string(&s).unwrap();
+    assert!(
+        text.contains(&format!("pseudo vs pseudo: capture at {tc:.4} s")),
+        "capture event at {tc}"
+    );
+    assert!(text.contains("Name=pseudo vs pseudo Pursuer,"));
+
+    let out = b.to_str().unwrap();
+    let run1 = ["backward", "--scenario", "examples/run1.toml"];
+    let with = |extra: &[&'static str]| -> Vec<String> {
+        run1.iter().chain(extra).map(|s| s.to_string()).collect()
+    };
+    for (extra, needle) in [
+        (vec!["--acmi-latitude", "95"], "acmi.latitude"),
+        (vec!["--acmi-longitude", "nan"], "acmi.longitude"),
+        (vec!["--acmi-altitude", "inf"], "acmi.altitude_offset"),
+    ] {
+        let mut args = with(&extra);
+        args.extend(["--acmi".to_string(), out.to_string()]);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        assert_bad_input(&args, needle);
+    }
+    let args = with(&["--acmi-latitude", "10"]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    assert_bad_input(&args, "need --acmi FILE");
+}

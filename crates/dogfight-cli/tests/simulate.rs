@@ -243,7 +243,14 @@ fn simulate_bad_input() {
 #[test]
 fn reproduce_writes_report_and_results() {
     let dir = tempfile::tempdir().unwrap();
-    let o = dogfight(&["reproduce", "--out", dir.path().to_str().unwrap()]);
+    let acmi = dir.path().join("ch7.acmi");
+    let o = dogfight(&[
+        "reproduce",
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--acmi",
+        acmi.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
     for needle in [
@@ -298,6 +305,26 @@ fn reproduce_writes_report_and_results() {
         );
     }
     assert_eq!(index.matches("<svg").count(), 28);
+    // The Tacview recording holds the four pseudo-vs-pseudo engagements, each pair named
+    // and coloured, each capture a bookmark at the capture time of results.json.
+    let text = std::fs::read_to_string(&acmi).unwrap();
+    assert!(text.starts_with("FileType=text/acmi/tacview\nFileVersion=2.2\n"));
+    for (k, run) in runs.iter().enumerate() {
+        for role in ["Pursuer", "Evader"] {
+            assert_eq!(
+                text.matches(&format!("Name=Run {} {role},", k + 1)).count(),
+                1
+            );
+        }
+        match run["forward"][0]["capture_time"].as_f64() {
+            Some(tc) => assert!(
+                text.contains(&format!("Run {}: capture at {tc:.4} s", k + 1)),
+                "run {} capture event",
+                k + 1
+            ),
+            None => assert!(!text.contains(&format!("Run {}: capture", k + 1))),
+        }
+    }
     assert!(index.contains("<table>"), "report tables rendered");
     assert!(index.contains(
         "Pseudo Controls with Standard Dynamics, Real Space, Run 4. Capture takes 10.1 secs"

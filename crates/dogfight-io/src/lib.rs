@@ -2,6 +2,7 @@
 //! the typed values of `dogfight-core` before any work starts; results are written as CSV and
 //! JSON. Nothing numeric lives here.
 
+pub mod acmi;
 pub mod initial;
 pub mod output;
 pub mod plot;
