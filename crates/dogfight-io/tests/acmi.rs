@@ -143,12 +143,10 @@ fn check_against_track(track: &Track, parsed: &Parsed, o: &AcmiOptions, ids: [u6
         for (who, seen) in [p, e].into_iter().enumerate() {
             let a = &f.aircraft[who];
             let pos = flat_ft(o, seen);
-            for k in 0..3 {
+            for (k, (x, want)) in pos.iter().zip(a.flight.pos).enumerate() {
                 assert!(
-                    (pos[k] - a.flight.pos[k]).abs() < 0.06,
-                    "t {t} aircraft {who} axis {k}: {} ft vs {} ft",
-                    pos[k],
-                    a.flight.pos[k]
+                    (x - want).abs() < 0.06,
+                    "t {t} aircraft {who} axis {k}: {x} ft vs {want} ft"
                 );
             }
             assert!((seen.tas - a.flight.speed * METRES_PER_FOOT).abs() < 1e-9);
