@@ -10,6 +10,7 @@
 
 pub mod error;
 pub mod game;
+pub mod kind;
 pub mod model;
 pub mod ode;
 pub mod params;
