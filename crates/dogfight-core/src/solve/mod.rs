@@ -4,5 +4,6 @@
 pub mod backward;
 pub mod engage;
 pub mod limits;
+pub mod shoot;
 
 pub use limits::Limits;
