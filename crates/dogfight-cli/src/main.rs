@@ -25,6 +25,7 @@ mod acmi_out;
 mod figures;
 mod plot_cmd;
 mod reproduce;
+mod solve_cmd;
 
 #[derive(Parser)]
 #[command(
@@ -51,6 +52,9 @@ enum Command {
     /// A figure in the style of the thesis's Appendix C (SVG or PNG) from a CSV of `backward
     /// --csv` or `simulate --csv`: the 3-D paths projected, ground tracks, extents, legend.
     Plot(plot_cmd::PlotArgs),
+    /// The open-loop minimax trajectory (standard model) from an initial state of both
+    /// aircraft: S1..S7 and T by shooting, verified, with failures classified.
+    Solve(solve_cmd::SolveArgs),
 }
 
 #[derive(clap::Args)]
@@ -165,6 +169,7 @@ fn main() -> ExitCode {
         Command::Simulate(a) => cmd_simulate(a),
         Command::Reproduce(a) => reproduce::run(a),
         Command::Plot(a) => plot_cmd::run(a),
+        Command::Solve(a) => solve_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1009,54 +1009,102 @@ impl Shooter {
     }
 
     fn solve_cold(&self, target: &Target, budget: &mut Budget) -> Result<Extremal, SolveError> {
+        let found = self.search(target, budget, false)?;
+        let k = saddle_index(&found).unwrap_or(0);
+        Ok(found[k].clone())
+    }
+
+    /// Every distinct extremal that the stages of the cold solve find from `states`
+    /// (Newton from each guess, continuation along the pseudo-optimal flight, continuation
+    /// in the target), each verified and with its folds counted, in the order found; pick
+    /// the saddle point with [`saddle_index`].
+    pub fn solve_all(&self, states: &[[f64; 6]; 2]) -> Result<Vec<Extremal>, SolveError> {
+        let target = self.target(states)?;
+        let mut budget = Budget::new(&self.options);
+        budget.max_iterations *= 2;
+        budget.max_time *= 2;
+        self.search(&target, &mut budget, true)
+    }
+
+    /// The stages of the cold solve. Without `all`, stops at the first verified extremal
+    /// without a fold.
+    fn search(
+        &self,
+        target: &Target,
+        budget: &mut Budget,
+        all: bool,
+    ) -> Result<Vec<Extremal>, SolveError> {
         let (guesses, ttg, path) = self.guesses_and_path(target);
-        let mut last = None;
+        let mut last: Option<Failure> = None;
+        let mut last_verify: Option<SolveError> = None;
+        let mut found: Vec<Extremal> = Vec::new();
+        // The stages, in order: Newton from the pseudo-flight guess, continuation along
+        // that flight, Newton from the vectogram guesses, continuation in the target from
+        // each feasible guess and from the 1 s paths of all guesses (always near the
+        // sphere, so feasible whenever the terminal state is).
         let mut feasible = Vec::new();
-        let mut along_tried = false;
-        for (n, g) in guesses.iter().enumerate() {
-            if n > 0 && !along_tried {
-                along_tried = true;
-                if let Some(p) = &path {
-                    // Second stage: continuation along the pseudo-optimal flight.
-                    if let Some(xc) = guesses.first() {
-                        match self.continuation_along(p, xc, budget) {
-                            Ok(e) => return self.finish(target, e),
-                            Err(f) => last = Some(f),
-                        }
-                    }
-                }
-            }
+        let n_stages = guesses.len() + 1;
+        for stage in 0..n_stages + 2 * guesses.len() {
             if budget.exhausted() {
                 break;
             }
-            match self.newton(target, g, self.options.tol, 20, budget, Method::Newton) {
-                Ok(e) => return self.finish(target, e),
-                Err(f) => {
+            let r = if stage == 1 {
+                match (&path, guesses.first()) {
+                    (Some(p), Some(xc)) => self.continuation_along(p, xc, budget),
+                    _ => continue,
+                }
+            } else if stage < n_stages {
+                let Some(g) = guesses.get(if stage == 0 { 0 } else { stage - 1 }) else {
+                    continue;
+                };
+                let r = self.newton(target, g, self.options.tol, 20, budget, Method::Newton);
+                if let Err(f) = &r {
                     if f.feasible_start {
                         feasible.push(*g);
                     }
-                    last = Some(f);
                 }
-            }
-        }
-        // Continuation also from the short paths of the guesses (1 s: always near the
-        // sphere, so feasible whenever the terminal state is).
-        for g in &guesses {
-            let mut short = *g;
-            short[7] = short[7].min(1.0);
-            feasible.push(short);
-        }
-        for g in &feasible {
-            if budget.exhausted() {
-                break;
-            }
-            match self.continuation(target, g, budget) {
-                Ok(e) => return self.finish(target, e),
+                r
+            } else {
+                let k = stage - n_stages;
+                let g = if k < guesses.len() {
+                    match feasible.get(k) {
+                        Some(g) => *g,
+                        None => continue,
+                    }
+                } else {
+                    let mut short = guesses[k - guesses.len()];
+                    short[7] = short[7].min(1.0);
+                    short
+                };
+                self.continuation(target, &g, budget)
+            };
+            match r {
+                Ok(e) => {
+                    if found.iter().any(|f| same_extremal(f, &e)) {
+                        continue;
+                    }
+                    match self.finish(target, e) {
+                        Ok(e) => {
+                            let regular = e.folds.map_or(true, |f| f == 0);
+                            found.push(e);
+                            if regular && !all {
+                                break;
+                            }
+                        }
+                        Err(v) => last_verify = Some(v),
+                    }
+                }
                 Err(f) => last = Some(f),
             }
         }
+        if !found.is_empty() {
+            return Ok(found);
+        }
         let best = last.map(|f| f.residual).unwrap_or(f64::INFINITY);
         let iterations = budget.iterations;
+        if let Some(v) = last_verify {
+            return Err(v);
+        }
         if budget.out_of_time() {
             return Err(SolveError::TimeLimit {
                 iterations,
@@ -1618,6 +1666,36 @@ fn det(m: &[[f64; NX]; NX]) -> f64 {
         }
     }
     d
+}
+
+/// Whether two extremals are the same (S within 1e-6, T within 1e-6 s).
+fn same_extremal(a: &Extremal, b: &Extremal) -> bool {
+    let (x, y) = (a.unknowns(), b.unknowns());
+    (0..NX).all(|k| {
+        let d = if k == 3 || k == 6 {
+            wrap(x[k] - y[k])
+        } else {
+            x[k] - y[k]
+        };
+        d.abs() <= 1e-6
+    })
+}
+
+/// How the saddle point is chosen among extremals through one start, as printed in reports.
+pub const SADDLE_RULE: &str = "Jacobi condition: the saddle point is an extremal whose \
+    shooting Jacobian det d(start)/d(S, t) keeps its sign from t_f back to the start (no fold \
+    of the field of extremals, no conjugate point, passed); an extremal that has passed a fold \
+    is not even locally a saddle point. Among several fold-free extremals the first found is \
+    taken (the search order puts the one continued from near-capture starts along the \
+    pseudo-optimal flight, where the extremal is unique, first), which the necessary \
+    conditions alone do not decide.";
+
+/// The index of the saddle point among `found` by [`SADDLE_RULE`]: the first verified
+/// extremal without a fold, else `None`.
+pub fn saddle_index(found: &[Extremal]) -> Option<usize> {
+    found
+        .iter()
+        .position(|e| e.folds.map_or(true, |f| f == 0) && e.verification.map_or(true, |v| v.passed))
 }
 
 /// A converged extremal's unknowns shifted for a guidance update `dt` seconds later: the

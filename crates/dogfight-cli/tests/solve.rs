@@ -1,0 +1,103 @@
+//! `dogfight solve` on the command line: the JSON contract on Run 4's 10 s start, classified
+//! answers for starts without a solution, and bad input.
+
+mod common;
+
+use common::{assert_bad_input, dogfight, stderr};
+
+#[test]
+fn solve_json_recovers_run4() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = dogfight(&[
+        "backward",
+        "--model",
+        "standard",
+        "--terminal",
+        "900,0.1,0.1,0.1,700,-0.1,-0.1",
+        "--duration",
+        "10",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let init = dir.path().join("run4.json");
+    std::fs::write(&init, &o.stdout).unwrap();
+    let o = dogfight(&["solve", "--initial", init.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["converged"], true);
+    let s: Vec<f64> = v["terminal"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let want = [900.0, 0.1, 0.1, 0.1, 700.0, -0.1, -0.1];
+    for k in 0..7 {
+        assert!((s[k] - want[k]).abs() <= 1e-6, "S{}: {}", k + 1, s[k]);
+    }
+    assert!((v["duration"].as_f64().unwrap() - 10.0).abs() <= 1e-6);
+    assert!(v["residual"].as_f64().unwrap() <= 1e-8);
+    assert!(v["iterations"].as_u64().unwrap() >= 1);
+    assert_eq!(v["verification"]["passed"], true);
+    assert_eq!(v["folds"], 0);
+    assert!(!v["extremals"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn solve_says_why_there_is_no_solution() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, p: [f64; 4], e: [f64; 4]| {
+        let text = format!(
+            "[initial.pursuer]\nx = {}\ny = 0.0\nz = 0.0\nv = {}\ngamma = {}\nchi = {}\n\n\
+             [initial.evader]\nx = {}\ny = 0.0\nz = 0.0\nv = {}\ngamma = {}\nchi = {}\n",
+            p[0], p[1], p[2], p[3], e[0], e[1], e[2], e[3]
+        );
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    };
+    for (file, p, e, reason) in [
+        (
+            "inside.toml",
+            [0.0, 900.0, 0.0, 0.0],
+            [3000.0, 800.0, 0.0, 0.0],
+            "start_inside_sphere",
+        ),
+        (
+            "away.toml",
+            [0.0, 600.0, 0.0, 0.0],
+            [30000.0, 1290.0, 0.0, 0.0],
+            "no_capture",
+        ),
+    ] {
+        let path = write(file, p, e);
+        let o = dogfight(&["solve", "--initial", path.to_str().unwrap(), "--json"]);
+        assert_eq!(o.status.code(), Some(1), "{file}: {}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(v["converged"], false, "{file}");
+        assert_eq!(v["reason"], reason, "{file}");
+        assert!(!stderr(&o).contains("panicked"));
+    }
+    let path = write(
+        "vertical.toml",
+        [0.0, 900.0, 1.6, 0.0],
+        [20000.0, 800.0, 0.0, 0.0],
+    );
+    assert_bad_input(&["solve", "--initial", path.to_str().unwrap()], "gamma");
+    assert_bad_input(&["solve", "--initial", "no/such/file.json"], "no/such");
+    let path = write(
+        "ok.toml",
+        [0.0, 900.0, 0.0, 0.0],
+        [20000.0, 800.0, 0.0, 0.0],
+    );
+    assert_bad_input(
+        &[
+            "solve",
+            "--initial",
+            path.to_str().unwrap(),
+            "--max-time",
+            "-1",
+        ],
+        "max_time",
+    );
+}
