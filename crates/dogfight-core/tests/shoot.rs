@@ -78,7 +78,7 @@ fn dual_rates_agree_with_the_f64_path_and_finite_differences() {
                 eps: [if j == dir { 1.0 } else { 0.0 }],
             };
             (
-                core::array::from_fn(|j| mk(j)),
+                core::array::from_fn(mk),
                 core::array::from_fn(|j| mk(j + 6)),
             )
         };
@@ -94,8 +94,8 @@ fn dual_rates_agree_with_the_f64_path_and_finite_differences() {
             continue; // the limit is not differentiable in the control costates themselves
         }
         // Derivatives along each of the 12 directions against central differences.
-        for dir in 3..12 {
-            let h = 1e-5 * z[dir].abs().max(if dir >= 6 { 1e-4 } else { 1.0 });
+        for (dir, zd) in z.iter().enumerate().skip(3) {
+            let h = 1e-5 * zd.abs().max(if dir >= 6 { 1e-4 } else { 1.0 });
             let (xa, la) = seeded(dir, h);
             let (xb, lb) = seeded(dir, -h);
             let (fa, ga) = standard_rates(&m, who, &xa, &la, branch);
@@ -302,4 +302,44 @@ fn impossible_starts_give_classified_answers_quickly() {
         ),
     }
     assert!(t0.elapsed().as_secs_f64() < 20.0);
+}
+
+#[test]
+fn optimal_vs_optimal_captures_at_the_solved_time() {
+    use dogfight_core::solve::engage::{simulate, EngageOptions, EngageProblem, Outcome};
+    use dogfight_core::strategy::optimal::Optimal;
+    let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
+    for (run, s) in THESIS_RUNS.iter().enumerate() {
+        let start = start_of(*s, 10.0);
+        let e = shooter.solve(&start).unwrap();
+        let opts = EngageOptions {
+            dt: 0.01,
+            max_time: e.duration + 2.0,
+            ..EngageOptions::default()
+        };
+        let ep = EngageProblem::from_states(model(), start, 5000.0, opts).unwrap();
+        let (mut p, mut q) = (Optimal::new(), Optimal::new());
+        let t0 = std::time::Instant::now();
+        let sol = simulate(&ep, &mut p, &mut q);
+        let wall = t0.elapsed().as_secs_f64();
+        assert_eq!(sol.outcome, Outcome::Captured, "run {}", run + 1);
+        let tc = sol.capture_time.unwrap();
+        eprintln!(
+            "run {}: T {:.6} capture {:.6} ({:+.2e}); pursuer {:?}, evader {:?}; {:.3} s wall",
+            run + 1,
+            e.duration,
+            tc,
+            tc - e.duration,
+            p.stats,
+            q.stats,
+            wall
+        );
+        assert!(
+            (tc - e.duration).abs() <= 0.01,
+            "run {}: {tc} vs {}",
+            run + 1,
+            e.duration
+        );
+        assert_eq!(p.stats.fallback + q.stats.fallback, 0, "run {}", run + 1);
+    }
 }

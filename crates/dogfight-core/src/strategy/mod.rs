@@ -7,6 +7,7 @@
 
 pub mod app_b;
 pub mod open_loop;
+pub mod optimal;
 pub mod pseudo;
 pub mod pure_pursuit;
 pub mod vectogram;
@@ -94,7 +95,7 @@ pub trait Strategy<M: Model<N>, const N: usize>: Send {
 }
 
 /// The strategies by name, with the models each fits.
-pub const STRATEGIES: [(&str, &[ModelKind], &str); 7] = [
+pub const STRATEGIES: [(&str, &[ModelKind], &str); 8] = [
     (
         "vectogram",
         &[ModelKind::Vectogram],
@@ -119,6 +120,11 @@ pub const STRATEGIES: [(&str, &[ModelKind], &str); 7] = [
         "app-b",
         &[ModelKind::Standard],
         "Appendix B: instantaneous range acceleration min/max (Eqs B-13, B-14)",
+    ),
+    (
+        "optimal",
+        &[ModelKind::Standard],
+        "receding-horizon minimax: the open-loop minimax trajectory re-solved at every update, its initial controls applied (issue 5)",
     ),
     (
         "pure-pursuit",
@@ -170,6 +176,7 @@ pub fn standard_law(
         "pseudo-bang" => Box::new(Pseudo::new(Variant::Bang)),
         "pseudo-energy" => Box::new(Pseudo::new(Variant::Energy)),
         "app-b" => Box::new(app_b::RangeAcceleration),
+        "optimal" => Box::new(optimal::Optimal::new()),
         "pure-pursuit" => Box::new(pure_pursuit::PurePursuit),
         _ => return Err(open_loop_needs_path(field)),
     })
