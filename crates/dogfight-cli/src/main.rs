@@ -26,6 +26,7 @@ mod figures;
 mod plot_cmd;
 mod reproduce;
 mod solve_cmd;
+mod sweep_cmd;
 
 #[derive(Parser)]
 #[command(
@@ -55,6 +56,9 @@ enum Command {
     /// The open-loop minimax trajectory (standard model) from an initial state of both
     /// aircraft: S1..S7 and T by shooting, verified, with failures classified.
     Solve(solve_cmd::SolveArgs),
+    /// Many trajectories at once, one summary row each, resumable and shardable.
+    #[command(subcommand)]
+    Sweep(sweep_cmd::SweepCommand),
 }
 
 #[derive(clap::Args)]
@@ -170,6 +174,7 @@ fn main() -> ExitCode {
         Command::Reproduce(a) => reproduce::run(a),
         Command::Plot(a) => plot_cmd::run(a),
         Command::Solve(a) => solve_cmd::run(a),
+        Command::Sweep(c) => sweep_cmd::run(c),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

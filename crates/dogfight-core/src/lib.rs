@@ -17,6 +17,7 @@ pub mod params;
 pub mod quartic;
 pub mod solve;
 pub mod strategy;
+pub mod sweep;
 
 pub use error::Error;
 pub use game::{TerminalParams, TerminalState};

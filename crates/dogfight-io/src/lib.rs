@@ -7,5 +7,6 @@ pub mod initial;
 pub mod output;
 pub mod plot;
 pub mod scenario;
+pub mod sweep;
 
 pub use scenario::{BackwardScenario, Scenario, ScenarioError};

@@ -1,0 +1,428 @@
+//! Sweep files: grid specs, ranges files and shard specs parsed strictly; the resumable CSV
+//! journal every sweep writes; and the ordered parallel loop that fills it.
+//!
+//! **Resumption.** Rows go to the output in index order, a whole chunk at a time, each chunk
+//! flushed before the next is started, so after an interruption at any point (Ctrl-C or
+//! `kill -9`) the file holds a prefix of the rows, possibly followed by one partial line.
+//! A sidecar `FILE.meta.json` records what the sweep is (its identity: command, model, design,
+//! ranges, options, shard, columns). `--resume` checks that identity, drops a trailing partial
+//! line, checks the index of the last row, and carries on with the next index: no row is
+//! lost or duplicated, and since every row is a pure function of its index the finished file
+//! is byte for byte the file of an uninterrupted run.
+
+use std::fs::{File, OpenOptions};
+use std::io::{self, Read, Seek, SeekFrom, Write};
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use dogfight_core::sweep::TerminalRanges;
+use serde::Deserialize;
+use serde_json::Value;
+use thiserror::Error;
+
+/// Errors of sweep inputs and files.
+#[derive(Debug, Error)]
+pub enum SweepError {
+    /// A malformed or out-of-range option.
+    #[error("{field}: {reason}")]
+    Invalid {
+        /// The option or field.
+        field: String,
+        /// Why.
+        reason: String,
+    },
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The cause.
+        source: io::Error,
+    },
+    /// `--resume` on a file that is not this sweep's.
+    #[error("{path}: cannot resume: {reason}")]
+    Resume {
+        /// The file.
+        path: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+fn invalid(field: &str, reason: impl Into<String>) -> SweepError {
+    SweepError::Invalid {
+        field: field.to_string(),
+        reason: reason.into(),
+    }
+}
+
+fn io_err(path: &Path, source: io::Error) -> SweepError {
+    SweepError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// `--grid SPEC`: `s1=4,s4=11` gives 4 evenly spaced values of S1 and 11 of S4 over their
+/// ranges; parameters not named sit at the middle of their range (count 1).
+pub fn parse_grid(spec: &str) -> Result<[usize; 7], SweepError> {
+    let mut counts = [1usize; 7];
+    let mut seen = [false; 7];
+    if spec.trim().is_empty() {
+        return Err(invalid("--grid", "empty (expected e.g. s1=4,s4=11)"));
+    }
+    for part in spec.split(',') {
+        let part = part.trim();
+        let (name, count) = part
+            .split_once('=')
+            .ok_or_else(|| invalid("--grid", format!("'{part}' is not NAME=COUNT (e.g. s4=11)")))?;
+        let i = match name.trim() {
+            "s1" => 0,
+            "s2" => 1,
+            "s3" => 2,
+            "s4" => 3,
+            "s5" => 4,
+            "s6" => 5,
+            "s7" => 6,
+            other => {
+                return Err(invalid(
+                    "--grid",
+                    format!("'{other}' is not a terminal parameter (s1..s7)"),
+                ))
+            }
+        };
+        if seen[i] {
+            return Err(invalid("--grid", format!("s{} given twice", i + 1)));
+        }
+        seen[i] = true;
+        let n: usize = count.trim().parse().map_err(|_| {
+            invalid(
+                "--grid",
+                format!("s{}: '{count}' is not a whole number of points", i + 1),
+            )
+        })?;
+        if n == 0 {
+            return Err(invalid(
+                "--grid",
+                format!("s{}: needs at least 1 point", i + 1),
+            ));
+        }
+        counts[i] = n;
+    }
+    let total = counts
+        .iter()
+        .try_fold(1u64, |acc, &c| acc.checked_mul(c as u64));
+    match total {
+        Some(t) if t <= 1 << 40 => Ok(counts),
+        _ => Err(invalid("--grid", "more than 2^40 points")),
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RangesFile {
+    s1: Option<[f64; 2]>,
+    s2: Option<[f64; 2]>,
+    s3: Option<[f64; 2]>,
+    s4: Option<[f64; 2]>,
+    s5: Option<[f64; 2]>,
+    s6: Option<[f64; 2]>,
+    s7: Option<[f64; 2]>,
+}
+
+/// `--ranges FILE`: a TOML file `s1 = [min, max]` ... `s7 = [min, max]` (ft/s and rad);
+/// parameters not given keep the default range. Unknown keys are errors. The ranges are
+/// validated by the caller ([`TerminalRanges::validate`]) with the game's capture radius.
+pub fn read_ranges(path: &Path) -> Result<TerminalRanges, SweepError> {
+    let text = std::fs::read_to_string(path).map_err(|e| io_err(path, e))?;
+    let f: RangesFile = toml::from_str(&text).map_err(|e| SweepError::Invalid {
+        field: path.display().to_string(),
+        reason: e.message().replace('\n', " "),
+    })?;
+    let mut r = TerminalRanges::default();
+    for (i, v) in [f.s1, f.s2, f.s3, f.s4, f.s5, f.s6, f.s7]
+        .iter()
+        .enumerate()
+    {
+        if let Some([lo, hi]) = v {
+            r.lo[i] = *lo;
+            r.hi[i] = *hi;
+        }
+    }
+    Ok(r)
+}
+
+/// `--shard i/n`: the i-th (0-based) of n contiguous, disjoint slices of the rows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// 0-based.
+    pub index: u64,
+    /// How many.
+    pub count: u64,
+}
+
+impl Default for Shard {
+    fn default() -> Self {
+        Shard { index: 0, count: 1 }
+    }
+}
+
+impl Shard {
+    /// Parses `i/n` with 0 <= i < n.
+    pub fn parse(s: &str) -> Result<Shard, SweepError> {
+        let bad = || invalid("--shard", format!("'{s}' is not i/n with 0 <= i < n"));
+        let (i, n) = s.split_once('/').ok_or_else(bad)?;
+        let index: u64 = i.trim().parse().map_err(|_| bad())?;
+        let count: u64 = n.trim().parse().map_err(|_| bad())?;
+        if count == 0 || index >= count {
+            return Err(bad());
+        }
+        Ok(Shard { index, count })
+    }
+
+    /// This shard's rows of `0..len`: [i len / n, (i + 1) len / n).
+    pub fn rows(&self, len: u64) -> Range<u64> {
+        let at = |k: u64| ((k as u128 * len as u128) / self.count as u128) as u64;
+        at(self.index)..at(self.index + 1)
+    }
+}
+
+/// The sidecar file of a sweep output.
+pub fn meta_path(out: &Path) -> PathBuf {
+    let mut s = out.as_os_str().to_owned();
+    s.push(".meta.json");
+    PathBuf::from(s)
+}
+
+/// The output of a sweep, open for appending rows.
+pub struct Journal {
+    file: File,
+    path: PathBuf,
+    rows: Range<u64>,
+    next: u64,
+    identity: Value,
+}
+
+impl Journal {
+    /// Opens `path` for the rows `rows` of the sweep `identity`, with CSV `header` (whose
+    /// first column is `index`). Without `resume` the file must not exist (finished work is
+    /// never overwritten); with it, an existing file of the same sweep is continued.
+    pub fn open(
+        path: &Path,
+        header: &str,
+        identity: Value,
+        rows: Range<u64>,
+        resume: bool,
+    ) -> Result<Journal, SweepError> {
+        let meta = meta_path(path);
+        if resume && path.exists() {
+            return Self::reopen(path, header, identity, rows);
+        }
+        if path.exists() {
+            return Err(SweepError::Io {
+                path: path.display().to_string(),
+                source: io::Error::new(
+                    io::ErrorKind::AlreadyExists,
+                    "exists already: --resume continues it, or remove it first",
+                ),
+            });
+        }
+        let mut file = OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(path)
+            .map_err(|e| io_err(path, e))?;
+        file.write_all(format!("{header}\n").as_bytes())
+            .and_then(|_| file.flush())
+            .map_err(|e| io_err(path, e))?;
+        write_meta(&meta, &identity, false)?;
+        Ok(Journal {
+            file,
+            path: path.to_path_buf(),
+            next: rows.start,
+            rows,
+            identity,
+        })
+    }
+
+    fn reopen(
+        path: &Path,
+        header: &str,
+        identity: Value,
+        rows: Range<u64>,
+    ) -> Result<Journal, SweepError> {
+        let resume_err = |reason: String| SweepError::Resume {
+            path: path.display().to_string(),
+            reason,
+        };
+        let meta = meta_path(path);
+        let text = std::fs::read_to_string(&meta).map_err(|e| {
+            resume_err(format!(
+                "its sidecar {} cannot be read ({e}), so what it holds is unknown",
+                meta.display()
+            ))
+        })?;
+        let stored: Value = serde_json::from_str(&text)
+            .map_err(|e| resume_err(format!("{} is not valid JSON: {e}", meta.display())))?;
+        if stored.get("identity") != Some(&identity) {
+            let what = first_difference(stored.get("identity").unwrap_or(&Value::Null), &identity);
+            return Err(resume_err(format!(
+                "it was written by a different sweep ({what}); use another --out or the same \
+                 options"
+            )));
+        }
+        let mut file = OpenOptions::new()
+            .read(true)
+            .write(true)
+            .open(path)
+            .map_err(|e| io_err(path, e))?;
+        let mut bytes = Vec::new();
+        file.read_to_end(&mut bytes).map_err(|e| io_err(path, e))?;
+        let head = format!("{header}\n");
+        if !bytes.starts_with(head.as_bytes()) {
+            // Killed before even the header was complete: start again.
+            if head.as_bytes().starts_with(&bytes) {
+                file.set_len(0).map_err(|e| io_err(path, e))?;
+                file.seek(SeekFrom::Start(0)).map_err(|e| io_err(path, e))?;
+                file.write_all(head.as_bytes())
+                    .map_err(|e| io_err(path, e))?;
+                return Ok(Journal {
+                    file,
+                    path: path.to_path_buf(),
+                    next: rows.start,
+                    rows,
+                    identity,
+                });
+            }
+            return Err(resume_err("its header is not this sweep's".into()));
+        }
+        // Keep whole lines only.
+        let end = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
+        let body = &bytes[head.len()..end];
+        let done = body.iter().filter(|&&b| b == b'\n').count() as u64;
+        if done > rows.end - rows.start {
+            return Err(resume_err(format!(
+                "it holds {done} rows, more than the {} of this sweep",
+                rows.end - rows.start
+            )));
+        }
+        if done > 0 {
+            let last = body[..body.len() - 1]
+                .rsplit(|&b| b == b'\n')
+                .next()
+                .unwrap_or_default();
+            let index = std::str::from_utf8(last)
+                .ok()
+                .and_then(|l| l.split(',').next())
+                .and_then(|s| s.parse::<u64>().ok());
+            let want = rows.start + done - 1;
+            if index != Some(want) {
+                return Err(resume_err(format!(
+                    "its last row should have index {want}, found {index:?}"
+                )));
+            }
+        }
+        file.set_len(end as u64).map_err(|e| io_err(path, e))?;
+        file.seek(SeekFrom::End(0)).map_err(|e| io_err(path, e))?;
+        Ok(Journal {
+            file,
+            path: path.to_path_buf(),
+            next: rows.start + done,
+            rows,
+            identity,
+        })
+    }
+
+    /// The rows still to compute.
+    pub fn remaining(&self) -> Range<u64> {
+        self.next..self.rows.end
+    }
+
+    /// Appends the next `count` rows (`text` = whole lines) and flushes them to the OS.
+    pub fn append(&mut self, text: &str, count: u64) -> Result<(), SweepError> {
+        self.file
+            .write_all(text.as_bytes())
+            .and_then(|_| self.file.flush())
+            .map_err(|e| io_err(&self.path, e))?;
+        self.next += count;
+        Ok(())
+    }
+
+    /// Marks the sweep complete in its sidecar.
+    pub fn finish(self) -> Result<(), SweepError> {
+        self.file.sync_all().map_err(|e| io_err(&self.path, e))?;
+        write_meta(&meta_path(&self.path), &self.identity, true)
+    }
+}
+
+fn write_meta(path: &Path, identity: &Value, complete: bool) -> Result<(), SweepError> {
+    let v = serde_json::json!({ "identity": identity, "complete": complete });
+    let tmp = {
+        let mut s = path.as_os_str().to_owned();
+        s.push(".tmp");
+        PathBuf::from(s)
+    };
+    std::fs::write(&tmp, serde_json::to_string_pretty(&v).expect("JSON"))
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .map_err(|e| io_err(path, e))
+}
+
+fn first_difference(a: &Value, b: &Value) -> String {
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            for (k, v) in y {
+                if x.get(k) != Some(v) {
+                    return format!(
+                        "{k}: {} then, {} now",
+                        x.get(k).map_or("absent".to_string(), |v| v.to_string()),
+                        v
+                    );
+                }
+            }
+            "different keys".to_string()
+        }
+        _ => format!("{a} then, {b} now"),
+    }
+}
+
+/// Computes the journal's remaining rows with `row(i)` (one CSV line, no newline) on
+/// `threads` threads, writing them in index order a chunk at a time, and calls `progress`
+/// with the number of rows done after each chunk. Rows are pure functions of their index,
+/// so the file does not depend on `threads`.
+pub fn fill<F>(
+    journal: &mut Journal,
+    threads: usize,
+    chunk: u64,
+    row: F,
+    mut progress: impl FnMut(u64),
+) -> Result<(), SweepError>
+where
+    F: Fn(u64) -> String + Sync,
+{
+    use rayon::prelude::*;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+        .map_err(|e| invalid("--threads", e.to_string()))?;
+    let rest = journal.remaining();
+    let mut at = rest.start;
+    let mut text = String::new();
+    while at < rest.end {
+        let end = (at + chunk.max(1)).min(rest.end);
+        let lines: Vec<String> = pool.install(|| (at..end).into_par_iter().map(&row).collect());
+        text.clear();
+        for l in &lines {
+            text.push_str(l);
+            text.push('\n');
+        }
+        journal.append(&text, end - at)?;
+        progress(end - at);
+        at = end;
+    }
+    Ok(())
+}
+
+/// A CSV cell: shortest round-trip form of a float, empty for none.
+pub fn cell(v: Option<f64>) -> String {
+    v.map_or(String::new(), |x| x.to_string())
+}
