@@ -22,6 +22,7 @@ use dogfight_io::output;
 use dogfight_io::scenario::{BackwardScenario, Scenario};
 
 mod acmi_out;
+mod capture_region;
 mod figures;
 mod plot_cmd;
 mod reproduce;
@@ -53,6 +54,9 @@ enum Command {
     /// A figure in the style of the thesis's Appendix C (SVG or PNG) from a CSV of `backward
     /// --csv` or `simulate --csv`: the 3-D paths projected, ground tracks, extents, legend.
     Plot(plot_cmd::PlotArgs),
+    /// The game of kind of the vectogram model: capture region over (rho, v_r, v_t), the
+    /// barrier and jump surfaces of Eq. 6-95, pictures, and verification by play.
+    CaptureRegion(capture_region::CaptureRegionArgs),
     /// The open-loop minimax trajectory (standard model) from an initial state of both
     /// aircraft: S1..S7 and T by shooting, verified, with failures classified.
     Solve(solve_cmd::SolveArgs),
@@ -173,6 +177,7 @@ fn main() -> ExitCode {
         Command::Simulate(a) => cmd_simulate(a),
         Command::Reproduce(a) => reproduce::run(a),
         Command::Plot(a) => plot_cmd::run(a),
+        Command::CaptureRegion(a) => capture_region::run(a),
         Command::Solve(a) => solve_cmd::run(a),
         Command::Sweep(c) => sweep_cmd::run(c),
     };

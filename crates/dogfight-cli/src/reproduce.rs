@@ -612,6 +612,7 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
          its numbers to one decimal."
     )?;
 
+    rep.push_str(&crate::capture_region::report_section(dir)?);
     let figs = crate::figures::write_figures(dir, r)?;
     writeln!(rep, "\n## Figures\n")?;
     writeln!(

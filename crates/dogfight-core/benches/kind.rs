@@ -27,7 +27,7 @@ impl Rng {
 }
 
 fn batch() -> Vec<Reduced> {
-    let mut g = Rng(0x6a3e_0f_1971);
+    let mut g = Rng(0x6a3e_0f19_7100);
     (0..BATCH)
         .map(|_| {
             Reduced::new(

@@ -46,6 +46,7 @@
 pub mod figure;
 mod raster;
 mod read;
+pub mod region;
 
 pub use figure::{default_caption, Figure};
 pub use raster::{render_png, render_png_scaled};

@@ -1,0 +1,181 @@
+//! `dogfight capture-region`: the files it writes agree with the core's game of kind, the
+//! barrier it writes is the boundary of the region it writes, the plays pass, and bad input
+//! is one line with exit code 2.
+
+mod common;
+
+use common::{assert_bad_input, dogfight, stderr};
+use dogfight_core::kind::{capture_margin, classify, Class, KindParams, Reduced};
+
+fn run(args: &[&str]) -> (tempfile::TempDir, serde_json::Value) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = vec!["capture-region", "--out", dir.path().to_str().unwrap()];
+    a.extend_from_slice(args);
+    let o = dogfight(&a);
+    assert!(o.status.success(), "{a:?}: {}", stderr(&o));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    (dir, summary)
+}
+
+#[test]
+fn slower_pursuer_region_barrier_and_plays() {
+    let (dir, summary) = run(&[
+        "--ratio",
+        "0.9",
+        "--grid",
+        "8000:16000:2,-2500:500:31,0:2000:21",
+        "--verify",
+        "1",
+        "--offsets",
+        "1",
+        "--no-png",
+    ]);
+    let fe = 181.5;
+    let p = KindParams::from_forces(5000.0, 0.9 * fe, fe).unwrap();
+    assert!((summary["d"].as_f64().unwrap() - p.d).abs() < 1e-9);
+    // classification.csv: every start, classes as the core says, margin sign = class
+    let csv = std::fs::read_to_string(dir.path().join("classification.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(&header[..4], &["rho", "v_r", "v_t", "class"]);
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 2 * 31 * 21);
+    let (mut escape, mut two) = (0, 0);
+    for r in &rows {
+        let s = Reduced::new(
+            r[0].parse().unwrap(),
+            r[1].parse().unwrap(),
+            r[2].parse().unwrap(),
+        );
+        let c = classify(&p, &s);
+        assert_eq!(r[3], c.class.name(), "{r:?}");
+        let margin: f64 = r[6].parse().unwrap();
+        assert!((margin - capture_margin(&p, &s)).abs() <= 1e-9 * 5000.0);
+        if margin.abs() > 1e-6 {
+            assert_eq!(margin > 0.0, c.class.captured(), "{r:?}");
+        }
+        match c.class {
+            Class::Escape => escape += 1,
+            Class::Two => two += 1,
+            other => panic!("D < 0 outside the sphere cannot be {other:?}"),
+        }
+    }
+    assert!(escape > 0 && two > 0);
+    assert_eq!(summary["counts"]["escape"], escape);
+    assert_eq!(summary["counts"]["two"], two);
+    // surfaces.csv: the barrier separates two roots from escape
+    let surf = std::fs::read_to_string(dir.path().join("surfaces.csv")).unwrap();
+    let mut n = 0;
+    for l in surf.lines().skip(1) {
+        let f: Vec<&str> = l.split(',').collect();
+        assert_eq!(f[4], "barrier");
+        let (rho, vr, vt): (f64, f64, f64) = (
+            f[0].parse().unwrap(),
+            f[2].parse().unwrap(),
+            f[3].parse().unwrap(),
+        );
+        if !(1.0..=1e4).contains(&vt) {
+            continue;
+        }
+        let below = classify(&p, &Reduced::new(rho, vr, vt * (1.0 - 1e-6)));
+        let above = classify(&p, &Reduced::new(rho, vr, vt * (1.0 + 1e-6)));
+        assert_eq!(
+            (below.class, above.class),
+            (Class::Two, Class::Escape),
+            "{l}"
+        );
+        n += 1;
+    }
+    assert!(n > 100, "{n} surface points checked");
+    // play verification
+    let v = &summary["verify"];
+    assert!(v["checks"].as_u64().unwrap() >= 4);
+    assert_eq!(v["checks"], v["passed"]);
+    assert!(v["least_clearance_over_margin"].as_f64().unwrap() >= 1.0 - 1e-6);
+    let verify = std::fs::read_to_string(dir.path().join("verify.csv")).unwrap();
+    // five opponents per start
+    assert_eq!(
+        verify.lines().count() - 1,
+        5 * v["checks"].as_u64().unwrap() as usize
+    );
+    // the pictures: both classes drawn, and the barrier
+    let svg = std::fs::read_to_string(dir.path().join("slice_rho_8000.svg")).unwrap();
+    assert!(svg.contains("class=\"cell c1\"") && svg.contains("class=\"cell c3\""));
+    assert!(svg.contains("class=\"line barrier\""));
+    let overlay = std::fs::read_to_string(dir.path().join("runs_overlay.svg")).unwrap();
+    assert!(overlay.contains("Run 2 path") && overlay.contains("Run 3 path"));
+}
+
+#[test]
+fn faster_pursuer_has_no_escape_and_the_runs_jump() {
+    let (dir, summary) = run(&[
+        "--run",
+        "3",
+        "--grid",
+        "9000,-2500:500:41,0:2500:26",
+        "--verify",
+        "1",
+        "--offsets",
+        "1",
+    ]);
+    assert_eq!(summary["d"].as_f64().unwrap(), 216.0 - 181.5);
+    assert_eq!(summary["counts"]["escape"], 0);
+    assert!(summary["counts"]["three"].as_u64().unwrap() > 0);
+    assert!(summary["counts"]["one"].as_u64().unwrap() > 0);
+    assert_eq!(summary["verify"]["checks"], summary["verify"]["passed"]);
+    assert!(dir.path().join("slice_rho_9000.png").exists());
+    let svg = std::fs::read_to_string(dir.path().join("surfaces.svg")).unwrap();
+    assert!(svg.contains("class=\"line jump, rho = 9000\""));
+    // Run 2's pseudo-law time-to-go jumps where the path crosses the surface
+    let jumps: Vec<&str> = summary["runs_overlay_jumps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    assert!(
+        jumps.iter().any(|j| j.starts_with("Run 2: at t =")),
+        "{jumps:?}"
+    );
+}
+
+#[test]
+fn bad_input_is_one_line_exit_2() {
+    let out = ["--out", "/tmp/dogfight-capture-region-never"];
+    let with = |extra: &[&'static str]| {
+        let mut a = vec!["capture-region"];
+        a.extend_from_slice(extra);
+        a.extend_from_slice(&out);
+        a
+    };
+    assert_bad_input(&with(&["--fp", "0", "--fe", "100"]), "fp");
+    assert_bad_input(&with(&["--fp", "100", "--fe", "-3"]), "fe");
+    assert_bad_input(&with(&["--fp", "nan", "--fe", "100"]), "fp");
+    assert_bad_input(&with(&["--fp", "inf", "--fe", "100"]), "fp");
+    assert_bad_input(&with(&["--ratio", "-1"]), "--ratio");
+    assert_bad_input(&with(&["--run", "7"]), "--run");
+    assert_bad_input(&with(&[]), "give the forces");
+    assert_bad_input(&with(&["--fp", "100", "--ratio", "2"]), "exactly one");
+    assert_bad_input(
+        &with(&["--run", "1", "--grid", "9000:6000:5,-1000:0:5,0:100:5"]),
+        "grid.rho",
+    );
+    assert_bad_input(
+        &with(&["--run", "1", "--grid", "6000:9000:5,-1000:0:0,0:100:5"]),
+        "grid.vr",
+    );
+    assert_bad_input(
+        &with(&["--run", "1", "--grid", "6000:9000:5,-1000:0:5,-5:100:5"]),
+        "grid.vt",
+    );
+    assert_bad_input(&with(&["--run", "1", "--grid", "6000:9000:5"]), "--grid");
+    assert_bad_input(
+        &with(&["--run", "1", "--grid", "6000:9000:5,a:0:5,0:100:5"]),
+        "grid.vr",
+    );
+    assert_bad_input(&with(&["--run", "1", "--radius", "0"]), "capture_radius");
+    assert_bad_input(&with(&["--run", "1", "--dt", "0"]), "--dt");
+    assert_bad_input(&with(&["--run", "1", "--offsets", "0"]), "--offsets");
+}
