@@ -138,8 +138,7 @@ pub fn render_chart_svg(c: &Chart) -> String {
     );
     let _ = writeln!(
         s,
-        r#"<text class="title" x="{}" y="30" text-anchor="middle" font-size="15">{}</text>"#,
-        LEFT + pw / 2.0,
+        r#"<text class="title" x="12" y="30" font-size="14">{}</text>"#,
         esc(&c.title)
     );
     if let Some(cells) = &c.cells {
