@@ -7,6 +7,15 @@ use super::{check_flight, lift_from_direction, velocity, Flight, Kinematics, Lif
 use crate::params::{Aircraft, GameParams};
 use crate::Player;
 
+/// sin and cos of the model's angles by the `libm` crate (FreeBSD msun in pure Rust): the
+/// same bits on every platform (the system libm's can differ between C libraries) and, in
+/// the backward sweep benchmark, ~10% faster per trajectory than glibc's `sincos`, which is
+/// a third of the right-hand side's instructions (BENCHMARKS.md).
+#[inline]
+fn sin_cos(x: f64) -> (f64, f64) {
+    libm::sincos(x)
+}
+
 /// The standard model with both aircraft's constants and g.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Standard {
@@ -65,7 +74,7 @@ impl Standard {
 
     #[inline]
     fn lift(&self, who: Player, x: &[f64; 6], l: &[f64; 6], branch: Option<bool>) -> Option<Lift> {
-        self.lift_vector(who, x[3], x[4].cos(), l, branch)
+        self.lift_vector(who, x[3], libm::cos(x[4]), l, branch)
             .map(|(c, d)| lift_from_direction(c, d))
     }
 }
@@ -80,9 +89,9 @@ impl Model<6> for Standard {
     fn dynamics(&self, who: Player, x: &[f64; 6], u: &Lift) -> [f64; 6] {
         let a = self.ac(who);
         let (v, gamma, chi) = (x[3], x[4], x[5]);
-        let (sg, cg) = gamma.sin_cos();
-        let (sc, cc) = chi.sin_cos();
-        let (sm, cm) = u.mu.sin_cos();
+        let (sg, cg) = sin_cos(gamma);
+        let (sc, cc) = sin_cos(chi);
+        let (sm, cm) = sin_cos(u.mu);
         let lift = a.k_d * v * u.cl;
         [
             v * cg * cc,
@@ -101,9 +110,9 @@ impl Model<6> for Standard {
         let a = self.ac(who);
         let g = self.g;
         let (v, gamma, chi) = (x[3], x[4], x[5]);
-        let (sg, cg) = gamma.sin_cos();
-        let (sc, cc) = chi.sin_cos();
-        let (sm, cm) = u.mu.sin_cos();
+        let (sg, cg) = sin_cos(gamma);
+        let (sc, cc) = sin_cos(chi);
+        let (sm, cm) = sin_cos(u.mu);
         let (lx, ly, lz, lv, lg, lc) = (l[0], l[1], l[2], l[3], l[4], l[5]);
         let cd = a.k_0 + a.k_i * u.cl * u.cl;
         let lam_v = -(lx * cg * cc + ly * cg * sc + lz * sg - 2.0 * lv * a.k_d * cd * v
@@ -159,8 +168,8 @@ impl Model<6> for Standard {
         let ac = self.ac(who);
         let g = self.g;
         let (v, gamma, chi) = (x[3], x[4], x[5]);
-        let (sg, cg) = gamma.sin_cos();
-        let (sc, cc) = chi.sin_cos();
+        let (sg, cg) = sin_cos(gamma);
+        let (sc, cc) = sin_cos(chi);
         let (c, d) = self
             .lift_vector(who, v, cg, l, branch)
             .unwrap_or((0.0, [1.0, 0.0]));
@@ -199,7 +208,7 @@ impl Model<6> for Standard {
     #[inline]
     fn control_switch(&self, who: Player, x: &[f64; 6], l: &[f64; 6]) -> Option<f64> {
         let ac = self.ac(who);
-        let rho = l[4].hypot(l[5] / x[4].cos());
+        let rho = l[4].hypot(l[5] / libm::cos(x[4]));
         let convex = (-who.sign() * l[3]).max(0.0);
         Some(rho - 2.0 * convex * ac.k_i * x[3] * ac.cl_max)
     }
