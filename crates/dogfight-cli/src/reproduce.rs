@@ -613,6 +613,7 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
     )?;
 
     rep.push_str(&crate::capture_region::report_section(dir)?);
+    rep.push_str(&crate::solve_cmd::report_section(dir)?);
     let figs = crate::figures::write_figures(dir, r)?;
     writeln!(rep, "\n## Figures\n")?;
     writeln!(

@@ -186,3 +186,315 @@ pub fn run(a: SolveArgs) -> Result<()> {
         }
     }
 }
+
+/// Number of randomised starts of the report's statistics.
+pub const RANDOM_STARTS: usize = 300;
+/// How many of them are also played optimal-vs-optimal, pseudo-vs-optimal and
+/// optimal-vs-pseudo.
+pub const RANDOM_PLAYS: usize = 40;
+/// Seed of the randomised starts.
+pub const RANDOM_SEED: u64 = 1971;
+/// Update interval of the random-start engagements, s (Runs 1-4 use 0.01 s).
+pub const RANDOM_DT: f64 = 0.05;
+
+/// Runs `f` over `items` on up to two threads; results in input order (deterministic
+/// numerics: every item is independent).
+fn par_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let workers = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .clamp(1, 2);
+    let mut out: Vec<Option<R>> = (0..items.len()).map(|_| None).collect();
+    std::thread::scope(|s| {
+        let handles: Vec<_> = (0..workers)
+            .map(|w| {
+                let f = &f;
+                s.spawn(move || {
+                    items
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, _)| i % workers == w)
+                        .map(|(i, x)| (i, f(x)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for h in handles {
+            for (i, r) in h.join().expect("worker") {
+                out[i] = Some(r);
+            }
+        }
+    });
+    out.into_iter().map(|r| r.expect("every item")).collect()
+}
+
+fn fmt_t(t: Option<f64>) -> String {
+    t.map_or("no capture".into(), |t| format!("{t:.4}"))
+}
+
+fn stats(v: &[f64]) -> String {
+    if v.is_empty() {
+        return "-".into();
+    }
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let mean = s.iter().sum::<f64>() / s.len() as f64;
+    format!(
+        "mean {mean:.3} s, median {:.3} s, min {:.3} s, max {:.3} s",
+        s[s.len() / 2],
+        s[0],
+        s[s.len() - 1]
+    )
+}
+
+/// The reproduction report's section on optimal play (issue 5): Runs 1-4 solved from their
+/// 10 s starts and played optimal-vs-optimal, pseudo-vs-optimal and optimal-vs-pseudo, and
+/// the statistics over randomised starts. Writes `optimal.json` into `dir`.
+pub fn report_section(dir: &std::path::Path) -> Result<String> {
+    use dogfight_core::game::THESIS_RUNS;
+    use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record};
+    use dogfight_core::solve::shoot::study::{self, Law, StartRange};
+    use dogfight_core::{GameParams, TerminalParams};
+    use std::fmt::Write as _;
+
+    let clock = std::time::Instant::now();
+    let params = GameParams::default();
+    let r = params.capture_radius;
+    let model = Standard::new(&params);
+    let shooter = Shooter::new(model.clone(), r, ShootOptions::default())?;
+    let mut rep = String::new();
+    writeln!(
+        rep,
+        "\n## Optimal play: the boundary-value solver (issue 5)\n"
+    )?;
+    writeln!(
+        rep,
+        "`dogfight solve` finds the open-loop minimax trajectory from a given start: S1..S7 \
+         and T by Newton's method with exact sensitivities (variational equations), from \
+         guesses by the pseudo-optimal flight and the vectogram quartic, with continuation; \
+         each solution is verified (forward replay of its open-loop controls captures at T, H = \
+         0 and H_P, H_E constant). The `optimal` strategy re-solves at every update, warm-started \
+         from the previous extremal, and applies its initial controls. Saddle point among \
+         several extremals: {SADDLE_RULE}\n"
+    )?;
+    // Runs 1-4.
+    writeln!(
+        rep,
+        "| run | S1..S7 solved from the 10 s start | T, s | folds | optimal vs optimal | pseudo P vs optimal E | optimal P vs pseudo E | pursuer loses | evader loses |"
+    )?;
+    writeln!(rep, "|---|---|---|---|---|---|---|---|---|")?;
+    let bopts = BackwardOptions {
+        record: Record::Ends,
+        ..BackwardOptions::default()
+    };
+    let starts: Vec<[[f64; 6]; 2]> = THESIS_RUNS
+        .iter()
+        .map(|s| {
+            let ts = TerminalParams::new(*s).terminal_state(r);
+            let bp = BackwardProblem::new(model.clone(), ts, r, 10.0, bopts)?;
+            let sol = backward::solve(&bp);
+            Ok([sol.start.y[0], sol.start.y[2]])
+        })
+        .collect::<Result<_>>()?;
+    let run_rows = par_map(&starts, |st| {
+        let e = shooter.solve(st);
+        let horizon = e.as_ref().map_or(20.0, |e| e.duration + 5.0);
+        let plays = [
+            [Law::Optimal, Law::Optimal],
+            [Law::Pseudo, Law::Optimal],
+            [Law::Optimal, Law::Pseudo],
+        ]
+        .map(|laws| study::play(&model, r, st, laws, 0.01, horizon));
+        (
+            e,
+            plays.map(|p| p.capture_time),
+            plays.iter().map(|p| p.fallbacks).sum::<usize>(),
+        )
+    });
+    let mut runs_json = Vec::new();
+    let run_fallbacks: usize = run_rows.iter().map(|r| r.2).sum();
+    for (i, (e, plays, _)) in run_rows.iter().enumerate() {
+        let loss_p = plays[1].zip(plays[0]).map(|(a, b)| a - b);
+        let loss_e = plays[0].zip(plays[2]).map(|(a, b)| a - b);
+        let (s_txt, t_txt, folds) = match e {
+            Ok(e) => (
+                e.terminal
+                    .to_array()
+                    .iter()
+                    .map(|v| format!("{v:.6}"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                format!("{:.6}", e.duration),
+                e.folds.map_or("-".into(), |f| f.to_string()),
+            ),
+            Err(err) => (format!("no solution: {err}"), "-".into(), "-".into()),
+        };
+        writeln!(
+            rep,
+            "| {} | {s_txt} | {t_txt} | {folds} | {} | {} | {} | {} | {} |",
+            i + 1,
+            fmt_t(plays[0]),
+            fmt_t(plays[1]),
+            fmt_t(plays[2]),
+            loss_p.map_or("-".into(), |v| format!("{v:+.4} s")),
+            loss_e.map_or("-".into(), |v| format!("{v:+.4} s")),
+        )?;
+        runs_json.push(json!({
+            "run": i + 1,
+            "solve": e.as_ref().map(extremal_json).unwrap_or_else(|err| json!({"reason": err.reason()})),
+            "optimal_vs_optimal": plays[0],
+            "pseudo_vs_optimal": plays[1],
+            "optimal_vs_pseudo": plays[2],
+        }));
+    }
+    writeln!(
+        rep,
+        "\nUpdates every 0.01 s. \"Pursuer loses\" is the capture time with the pursuer on the \
+         Ch. VII pseudo-optimal law against the optimal evader minus the optimal-vs-optimal \
+         time; \"evader loses\" is the optimal-vs-optimal time minus the time with the evader \
+         on the pseudo law. Runs 1, 2 and 4 recover the thesis's S1..S7 and T = 10 s. Run 3's \
+         10 s extremal has passed a fold of the field of extremals (the determinant of the \
+         shooting Jacobian changes sign near 9.7 s before capture), so it is not a saddle point: \
+         the solver returns the fold-free extremal through the same start instead (T = 10.012 \
+         s); the thesis's extremal is also an exact solution and is recovered from a start near \
+         it (tests/shoot.rs). A negative loss contradicts the saddle property of the extremal \
+         played: in Run 3 the pseudo-law pursuer captures the optimal evader sooner than the \
+         optimal pursuer does, so even the fold-free extremal through Run 3's start is at best a \
+         local saddle point; the Value there is lower. Updates at which an optimal player found \
+         no solution and fell back to the pseudo law: {run_fallbacks}."
+    )?;
+    // Randomised starts.
+    let range = StartRange::default();
+    let drawn = study::draw(&model, r, &range, RANDOM_STARTS, RANDOM_SEED);
+    let results = par_map(&drawn.cases, |c| study::solve_case(&shooter, c));
+    let n = results.len();
+    let right = results.iter().filter(|c| c.right).count();
+    let regular: Vec<_> = results
+        .iter()
+        .filter(|c| c.drawn_folds == Some(0))
+        .collect();
+    let right_regular = regular.iter().filter(|c| c.right).count();
+    let mut reasons: std::collections::BTreeMap<String, [usize; 2]> = Default::default();
+    for c in &results {
+        if c.right {
+            continue;
+        }
+        let key = match &c.result {
+            Ok(_) => "another extremal (different T)".to_string(),
+            Err(e) => e.reason().to_string(),
+        };
+        reasons.entry(key).or_default()[usize::from(c.drawn_folds != Some(0))] += 1;
+    }
+    let mut secs: Vec<f64> = results.iter().map(|c| c.seconds).collect();
+    secs.sort_by(f64::total_cmp);
+    writeln!(
+        rep,
+        "\n### Randomised starts\n\n{n} starts (seed {RANDOM_SEED}; {} draws rejected because \
+         their backward path entered the capture sphere or left the domain limits), each \
+         drawn by backward integration from random terminal parameters: S1 in [700, 1300] ft/s, \
+         S2, S3, S6 in [-0.3, 0.3] rad, S4, S7 in [-0.8, 0.8] rad, closing speed at capture at \
+         least 100 ft/s, T in [2, 12] s, all uniform (`solve/shoot/study.rs`).\n",
+        drawn.rejected
+    )?;
+    writeln!(
+        rep,
+        "- solved to residual <= 1e-8 with the drawn T (within 1e-6 s): **{right} of {n} ({:.1} \
+         %)**;",
+        100.0 * right as f64 / n.max(1) as f64
+    )?;
+    writeln!(
+        rep,
+        "- of the {} drawn extremals without a fold (the determinant of the shooting Jacobian \
+         keeps its sign along the path): {right_regular} ({:.1} %); the other {} have passed a \
+         fold (all of them long: folds appear beyond about 9 s), are not saddle points, and from \
+         their starts the solver either finds a different, fold-free extremal or fails;",
+        regular.len(),
+        100.0 * right_regular as f64 / regular.len().max(1) as f64,
+        n - regular.len()
+    )?;
+    writeln!(
+        rep,
+        "- not solved with the drawn T, by reason (drawn extremal fold-free / past a fold):"
+    )?;
+    for (k, [a, b]) in &reasons {
+        writeln!(rep, "  - {k}: {a} / {b}")?;
+    }
+    writeln!(
+        rep,
+        "- cold-solve time per start (verification and fold count included): median {:.1} ms, \
+         90th percentile {:.1} ms, max {:.1} ms.",
+        1e3 * secs[secs.len() / 2],
+        1e3 * secs[secs.len() * 9 / 10],
+        1e3 * secs[secs.len() - 1]
+    )?;
+    // Plays on the first RANDOM_PLAYS correctly solved fold-free starts.
+    let chosen: Vec<_> = drawn
+        .cases
+        .iter()
+        .zip(&results)
+        .filter(|(_, c)| c.right && c.drawn_folds == Some(0))
+        .take(RANDOM_PLAYS)
+        .map(|(case, c)| (*case, c.result.as_ref().map(|e| e.duration).unwrap_or(0.0)))
+        .collect();
+    let plays = par_map(&chosen, |(case, t)| {
+        [
+            [Law::Optimal, Law::Optimal],
+            [Law::Pseudo, Law::Optimal],
+            [Law::Optimal, Law::Pseudo],
+        ]
+        .map(|laws| study::play(&model, r, &case.start, laws, RANDOM_DT, t + 10.0))
+    });
+    let play_fallbacks: usize = plays.iter().flatten().map(|p| p.fallbacks).sum();
+    let plays: Vec<[Option<f64>; 3]> = plays.iter().map(|p| p.map(|x| x.capture_time)).collect();
+    let oo_err: Vec<f64> = chosen
+        .iter()
+        .zip(&plays)
+        .filter_map(|((_, t), p)| p[0].map(|tc| (tc - t).abs()))
+        .collect();
+    let loss_p: Vec<f64> = plays
+        .iter()
+        .filter_map(|p| p[1].zip(p[0]).map(|(a, b)| a - b))
+        .collect();
+    let loss_e: Vec<f64> = plays
+        .iter()
+        .filter_map(|p| p[0].zip(p[2]).map(|(a, b)| a - b))
+        .collect();
+    let no_cap = |k: usize| plays.iter().filter(|p| p[k].is_none()).count();
+    writeln!(
+        rep,
+        "\nThe first {} of these starts solved fold-free, played with updates every \
+         {RANDOM_DT} s:\n\n- optimal vs optimal: captured in {} of them, |capture time - T| \
+         {};\n- what the pursuer loses on the pseudo law against the optimal evader: {} ({} \
+         escapes or timeouts; a negative loss would contradict the saddle point, {} of \
+         them);\n- what the evader loses on the pseudo law against the optimal pursuer: {} ({} \
+         negative); updates at which an optimal player fell back to the pseudo law: \
+         {play_fallbacks}.",
+        chosen.len(),
+        chosen.len() - no_cap(0),
+        stats(&oo_err),
+        stats(&loss_p),
+        no_cap(1),
+        loss_p.iter().filter(|v| **v < -1e-3).count(),
+        stats(&loss_e),
+        loss_e.iter().filter(|v| **v < -1e-3).count(),
+    )?;
+    let v = json!({
+        "seconds": clock.elapsed().as_secs_f64(),
+        "runs": runs_json,
+        "random": {
+            "seed": RANDOM_SEED,
+            "starts": n,
+            "rejected": drawn.rejected,
+            "right": right,
+            "fold_free": regular.len(),
+            "right_fold_free": right_regular,
+            "failures": reasons,
+            "median_solve_seconds": secs[secs.len() / 2],
+            "plays": chosen.iter().zip(&plays).map(|((c, t), p)| json!({
+                "terminal": c.terminal, "duration": t,
+                "optimal_vs_optimal": p[0], "pseudo_vs_optimal": p[1], "optimal_vs_pseudo": p[2],
+            })).collect::<Vec<_>>(),
+        },
+    });
+    std::fs::write(dir.join("optimal.json"), serde_json::to_string_pretty(&v)?)?;
+    Ok(rep)
+}

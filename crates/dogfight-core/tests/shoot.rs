@@ -343,3 +343,36 @@ fn optimal_vs_optimal_captures_at_the_solved_time() {
         assert_eq!(p.stats.fallback + q.stats.fallback, 0, "run {}", run + 1);
     }
 }
+
+#[test]
+fn random_starts_are_solved_with_the_right_duration() {
+    use dogfight_core::solve::shoot::study::{draw, solve_case, StartRange};
+    let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
+    let d = draw(&model(), 5000.0, &StartRange::default(), 60, 2026);
+    assert_eq!(d.cases.len(), 60);
+    let mut right = 0;
+    let mut regular = 0;
+    for (i, c) in d.cases.iter().enumerate() {
+        let r = solve_case(&shooter, c);
+        if r.drawn_folds == Some(0) {
+            regular += 1;
+            right += usize::from(r.right);
+        }
+        eprintln!(
+            "case {i}: T {:.3} folds {:?} right {} {:.3} s {:?}",
+            c.duration,
+            r.drawn_folds,
+            r.right,
+            r.seconds,
+            r.result
+                .as_ref()
+                .map(|e| (e.duration, e.iterations, e.method))
+                .map_err(|e| e.reason())
+        );
+    }
+    eprintln!(
+        "rejected {}; right {right} of {regular} fold-free",
+        d.rejected
+    );
+    assert!(right as f64 >= 0.9 * regular as f64, "{right} of {regular}");
+}

@@ -9,7 +9,8 @@
 //! do not reach the residual [`crate::solve::shoot::ShootOptions::accept`] in
 //! [`Optimal::CHORD_STEPS`] steps does it fall back to Newton from the shifted guess and then
 //! to the cold solve. Where every attempt fails the update uses the Ch. VII pseudo-optimal
-//! law and flags the decision as a fallback.
+//! law and flags the decision as a fallback; the cold solve is then retried only every
+//! [`Optimal::COLD_RETRY`] s (warm attempts from the last extremal at every update).
 
 use std::time::Duration;
 
@@ -35,6 +36,7 @@ pub struct Optimal {
     shooter: Option<Shooter>,
     options: ShootOptions,
     last: Option<(f64, Extremal)>,
+    retry_cold_at: f64,
     pseudo: Pseudo,
     /// What the updates did.
     pub stats: OptimalStats,
@@ -52,14 +54,18 @@ impl Optimal {
     /// Below this time-to-go (s) the previous extremal's controls are replayed instead of
     /// re-solving (the terminal controls are their limit, Eqs 4-98..4-101).
     pub const MIN_TIME_TO_GO: f64 = 1e-3;
+    /// After a failed update, the cold solve is retried only this much later (s); until then
+    /// only warm attempts from the last extremal are made.
+    pub const COLD_RETRY: f64 = 0.5;
 
-    /// The law with solver options for guidance: no verification or fold count, 0.5 s per
-    /// solve at most.
+    /// The law with solver options for guidance: no verification or fold count; the
+    /// default iteration bound and a 5 s wall-clock bound per solve (a safety net that does
+    /// not bind in normal play, so that engagements stay deterministic under load).
     pub fn new() -> Self {
         Optimal::with_options(ShootOptions {
             verify: false,
             folds: false,
-            max_time: Duration::from_millis(500),
+            max_time: Duration::from_secs(5),
             ..ShootOptions::default()
         })
     }
@@ -70,6 +76,7 @@ impl Optimal {
             shooter: None,
             options,
             last: None,
+            retry_cold_at: f64::NEG_INFINITY,
             pseudo: Pseudo::new(Variant::Pseudo),
             stats: OptimalStats::default(),
         }
@@ -107,11 +114,16 @@ impl Strategy<Standard, 6> for Optimal {
                         },
                     };
                 }
-                sh.update(&states, &guess, &e.jacobian, Self::CHORD_STEPS)
+                let cold = obs.t >= self.retry_cold_at;
+                sh.update(&states, &guess, &e.jacobian, Self::CHORD_STEPS, cold)
                     .ok()
             }
-            (Some(sh), None) => sh.solve(&states).ok(),
+            (Some(sh), None) if obs.t >= self.retry_cold_at => sh.solve(&states).ok(),
+            (Some(_), None) => None,
         };
+        if result.is_none() {
+            self.retry_cold_at = obs.t + Self::COLD_RETRY;
+        }
         match result {
             Some(e) => {
                 if e.method == crate::solve::shoot::Method::Chord {

@@ -42,6 +42,7 @@
 
 pub mod ad;
 pub mod dual;
+pub mod study;
 
 use std::time::{Duration, Instant};
 
@@ -780,13 +781,15 @@ impl Shooter {
 
     /// One guidance update: chord steps with a previous Jacobian `jacobian` from `guess`,
     /// at most `max_steps` of them, accepting when the residual is at most `accept`; falls
-    /// back to [`Shooter::solve_from`] when they do not converge. No verification.
+    /// back to [`Shooter::solve_from`] when they do not converge (with `cold` false: to
+    /// Newton from `guess` only). No verification.
     pub fn update(
         &self,
         states: &[[f64; 6]; 2],
         guess: &[f64; NX],
         jacobian: &[[f64; NX]; NX],
         max_steps: usize,
+        cold: bool,
     ) -> Result<Extremal, SolveError> {
         let target = self.target(states)?;
         if let Some(lu) = Lu::new(jacobian) {
@@ -822,7 +825,24 @@ impl Shooter {
         let mut quick = self.clone();
         quick.options.verify = false;
         quick.options.folds = false;
-        quick.solve_from(states, guess)
+        if cold {
+            quick.solve_from(states, guess)
+        } else {
+            let mut budget = Budget::new(&self.options);
+            quick
+                .newton(
+                    &target,
+                    guess,
+                    self.options.tol,
+                    12,
+                    &mut budget,
+                    Method::Warm,
+                )
+                .map_err(|f| SolveError::NoConvergence {
+                    iterations: budget.iterations,
+                    residual: f.residual,
+                })
+        }
     }
 
     /// The scaled residual at `x` = (S1..S7, T) and, with `jacobian`, its exact Jacobian
@@ -977,6 +997,9 @@ impl Shooter {
             if closing > 1.0 {
                 taus.push(((target.range() - self.capture_radius) / closing).clamp(0.5, 30.0));
             }
+            if out.is_empty() {
+                taus.extend([5.0, 10.0]);
+            }
         }
         for &tau in &taus {
             for turn in [0.0, 0.25, 1.0] {
@@ -1114,7 +1137,8 @@ impl Shooter {
         if ttg.is_none() {
             return Err(SolveError::NoCapture {
                 detail: "the vectogram quartic (Eq. 6-95) with F = k_D V^2 C_Lmax has no valid \
-                         time-to-go and no extremal was found"
+                         time-to-go, and no extremal was found (a heuristic classification: \
+                         the evader is predicted to keep out of reach)"
                     .into(),
             });
         }
