@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use dogfight_core::game::THESIS_RUNS;
 use dogfight_core::kind::barrier::{double_root_curve, first_root_surface, tau_max};
+use dogfight_core::kind::level_set::{agreement, reach, Agreement, LevelSet};
 use dogfight_core::kind::play::{check, Check};
 use dogfight_core::kind::{
     capture_margin, classify, reduce, Axis, Class, KindParams, Reduced, Tangency,
@@ -57,6 +58,11 @@ pub struct CaptureRegionArgs {
     /// Control update interval of the plays, s.
     #[arg(long, allow_hyphen_values = true, default_value_t = 0.01)]
     dt: f64,
+    /// Also solve the game of kind by an independent level-set (time-to-reach) iteration on a
+    /// grid over the same ranges (41 x 81 x 41 nodes, dt 0.1 s, 20 s horizon, 8 control
+    /// directions; about half a minute) and report its agreement with the algebra.
+    #[arg(long)]
+    level_set: bool,
     /// Skip the PNG copies of the pictures.
     #[arg(long)]
     no_png: bool,
@@ -621,6 +627,44 @@ fn verify(
     }
 }
 
+/// The level-set check over the rho range up to `rho_max` and the given speed ranges:
+/// (agreement, the level set). The rho axis starts three cells below R (module docs of
+/// `kind::level_set`).
+fn level_set_check(
+    p: &KindParams,
+    rho_max: f64,
+    vr: (f64, f64),
+    vt: (f64, f64),
+    n: [usize; 3],
+) -> (Agreement, LevelSet) {
+    let r = p.capture_radius;
+    let h = (rho_max - r) / (n[0] - 4) as f64;
+    let axes = [
+        (r - 3.0 * h, rho_max, n[0]),
+        (vr.0, vr.1, n[1]),
+        (vt.0, vt.1, n[2]),
+    ];
+    let ls = reach(p, axes, 0.1, 20.0, 8);
+    (agreement(p, &ls), ls)
+}
+
+fn agreement_text(a: &Agreement, ls: &LevelSet) -> String {
+    format!(
+        "level set ({} x {} x {} nodes, dt {} s, horizon {} s): {:.2} % of {} nodes agree with the algebra (captured within the horizon vs Value <= horizon); barrier/jump v_t over {} (rho, v_r) columns: median error {:.1} ft/s, max {:.1} ft/s (v_t spacing {:.1} ft/s)",
+        ls.axes[0].2,
+        ls.axes[1].2,
+        ls.axes[2].2,
+        ls.dt,
+        ls.steps as f64 * ls.dt,
+        100.0 * a.agree as f64 / a.nodes.max(1) as f64,
+        a.nodes,
+        a.columns,
+        a.median_surface_error,
+        a.max_surface_error,
+        a.vt_spacing
+    )
+}
+
 /// Everything `capture-region` computes for one pair of forces, written under `dir`.
 struct RegionOutput {
     counts: Vec<(Class, usize)>,
@@ -834,6 +878,36 @@ pub fn run(a: CaptureRegionArgs) -> Result<()> {
         &a.out, f, a.radius, &axes, a.verify, &a.offsets, a.dt, !a.no_png,
     )?;
     let (overlay, jump_lines) = runs_overlay(&a.out, !a.no_png)?;
+    let level = if a.level_set {
+        let [ra, va, ta] = &axes;
+        let (ag, ls) = level_set_check(
+            &p,
+            ra.max.max(2.0 * a.radius),
+            (va.min, va.max.max(va.min + 1.0)),
+            (ta.min, ta.max.max(ta.min + 1.0)),
+            [41, 81, 41],
+        );
+        let mut csv = String::from("rho,v_r,v_t,phi\n");
+        for i in 0..ls.axes[0].2 {
+            for j in 0..ls.axes[1].2 {
+                for k in 0..ls.axes[2].2 {
+                    let _ = writeln!(
+                        csv,
+                        "{},{},{},{}",
+                        ls.coord(0, i),
+                        ls.coord(1, j),
+                        ls.coord(2, k),
+                        ls.at(i, j, k)
+                    );
+                }
+            }
+        }
+        let path = a.out.join("level_set.csv");
+        std::fs::write(&path, csv).with_context(|| path.display().to_string())?;
+        Some((ag, agreement_text(&ag, &ls)))
+    } else {
+        None
+    };
     let summary = json!({
         "fp": f[0], "fe": f[1], "d": p.d, "capture_radius": a.radius,
         "grid": a.grid,
@@ -845,6 +919,12 @@ pub fn run(a: CaptureRegionArgs) -> Result<()> {
             "least_clearance_over_margin": finite_or_null(out.verify.worst_escape_clearance_ratio),
         },
         "runs_overlay_jumps": jump_lines,
+        "level_set": level.as_ref().map(|(ag, text)| json!({
+            "nodes": ag.nodes, "agree": ag.agree, "columns": ag.columns,
+            "median_surface_error": finite_or_null(ag.median_surface_error),
+            "max_surface_error": finite_or_null(ag.max_surface_error),
+            "vt_spacing": ag.vt_spacing, "text": text,
+        })),
         "files": out.pictures.iter().chain(overlay.iter()).cloned().chain(["classification.csv".to_string(), "surfaces.csv".into(), "verify.csv".into()]).collect::<Vec<_>>(),
     });
     let path = a.out.join("summary.json");
@@ -860,6 +940,9 @@ pub fn run(a: CaptureRegionArgs) -> Result<()> {
         }
     }
     println!("verification: {}", verify_text(&out.verify, p.d));
+    if let Some((_, text)) = &level {
+        println!("{text}");
+    }
     eprintln!(
         "wrote classification.csv, surfaces.csv, verify.csv, summary.json and {} pictures under {}",
         out.pictures.len() + overlay.len(),
@@ -927,8 +1010,16 @@ pub fn report_section(dir: &Path) -> Result<String> {
             out.verify.passed,
             out.verify.checks
         )?;
+        let level = if f[0] <= f[1] {
+            let p = KindParams::from_forces(r, f[0], f[1])?;
+            let (ag, ls) =
+                level_set_check(&p, 20000.0, (-3000.0, 1000.0), (0.0, 2000.0), [31, 41, 31]);
+            format!(" Independent check, {}.", agreement_text(&ag, &ls))
+        } else {
+            String::new()
+        };
         notes.push(format!(
-            "- {name}: {}. Pictures: {}.",
+            "- {name}: {}.{level} Pictures: {}.",
             verify_text(&out.verify, f[0] - f[1]),
             out.pictures
                 .iter()

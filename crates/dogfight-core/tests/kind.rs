@@ -484,3 +484,32 @@ fn play_across_the_jump() {
     assert!((times[1] - b.other.unwrap()).abs() <= 0.01 * b.other.unwrap());
     assert!(times[1] > 2.0 * times[0]);
 }
+
+/// The independent level-set (time-to-reach) computation agrees with the algebra: most
+/// nodes classified alike, and the barrier within a grid cell of the closed form.
+#[test]
+fn level_set_agrees_with_the_algebra() {
+    use dogfight_core::kind::level_set::{agreement, reach};
+    for d in [-18.15, 0.0] {
+        let p = KindParams::new(R, d).unwrap();
+        let ls = reach(
+            &p,
+            [
+                (3000.0, 19000.0, 17),
+                (-2500.0, 500.0, 31),
+                (0.0, 1500.0, 16),
+            ],
+            0.2,
+            16.0,
+            8,
+        );
+        let a = agreement(&p, &ls);
+        let frac = a.agree as f64 / a.nodes as f64;
+        assert!(frac > 0.93, "D {d}: {a:?}");
+        assert!(a.columns > 50, "D {d}: {a:?}");
+        assert!(a.median_surface_error < a.vt_spacing, "D {d}: {a:?}");
+        // and it is not trivially agreeing: both outcomes occur on the grid
+        let captured = ls.phi.iter().filter(|x| **x <= 0.0).count();
+        assert!(captured > 0 && captured < ls.phi.len());
+    }
+}

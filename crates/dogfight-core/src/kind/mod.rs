@@ -39,10 +39,12 @@
 //!   **barrier** (the boundary of the capture region) is where the pair is double.
 //!
 //! The double-root surfaces have a closed form in (rho, tau) ([`barrier`]), so the barrier is
-//! computed exactly, not read off a grid.
+//! computed exactly, not read off a grid. [`play`] verifies all this by play (exact
+//! integration of held controls), and [`level_set`] by an independent grid computation.
 
 pub mod barrier;
 pub mod escape;
+pub mod level_set;
 pub mod play;
 
 use crate::error::{finite, positive, Error};
