@@ -8,7 +8,13 @@ integrated with plain `scipy.integrate.solve_ivp(method="DOP853")` at rtol 1e-10
 `dogfight backward --json`) and the median wall time per trajectory.
 
     python3 bench/scipy_backward.py [--run 1..4] [--repeat 20]
+    python3 bench/scipy_backward.py --sweep FILE.csv [--rows 50]
+
+With --sweep, the first ROWS completed rows of a `dogfight sweep backward` CSV are integrated
+instead (each for its own duration): the per-trajectory baseline of the sweep benchmark, and
+a cross-check of the sweep's start states.
 """
+import csv
 import argparse
 import json
 import math
@@ -98,7 +104,11 @@ def main():
     ap.add_argument("--run", type=int, default=1)
     ap.add_argument("--repeat", type=int, default=20)
     ap.add_argument("--duration", type=float, default=10.0)
+    ap.add_argument("--sweep", help="a `dogfight sweep backward` CSV")
+    ap.add_argument("--rows", type=int, default=50)
     a = ap.parse_args()
+    if a.sweep:
+        return sweep(a.sweep, a.rows)
     y0 = terminal(RUNS[a.run - 1])
     times = []
     for _ in range(a.repeat):
@@ -110,6 +120,27 @@ def main():
         "run": a.run, "status": sol.status, "nfev": int(sol.nfev), "steps": int(sol.t.size - 1),
         "median_s": statistics.median(times), "min_s": min(times), "repeat": a.repeat,
         "pursuer_start": list(y[0:6]), "evader_start": list(y[12:18]),
+    }, indent=1))
+
+
+def sweep(path, rows):
+    picked = [r for r in csv.DictReader(open(path)) if r["stop"] == "completed"][:rows]
+    times, worst = [], 0.0
+    for r in picked:
+        s = [float(r[f"s{k}"]) for k in range(1, 8)]
+        t0 = time.perf_counter()
+        sol = solve_ivp(rhs, (0.0, -float(r["duration"])), terminal(s), method="DOP853",
+                        rtol=1e-10, atol=1e-12)
+        times.append(time.perf_counter() - t0)
+        y = sol.y[:, -1]
+        ours = [float(r[f"{p}_{c}"]) for p in "pe" for c in ("x", "y", "z", "v", "gamma", "chi")]
+        theirs = list(y[0:6]) + list(y[12:18])
+        for a_, b_ in zip(ours, theirs):
+            worst = max(worst, abs(a_ - b_) / max(1.0, abs(a_)))
+    print(json.dumps({
+        "sweep": path, "rows": len(picked), "median_s": statistics.median(times),
+        "mean_s": statistics.fmean(times),
+        "max_relative_start_difference": worst,
     }, indent=1))
 
 

@@ -32,7 +32,9 @@ pub enum SweepCommand {
 /// What every sweep shares.
 #[derive(clap::Args, Clone)]
 pub struct Common {
-    /// Output CSV (rows in index order; a sidecar FILE.meta.json describes the sweep).
+    /// Output CSV (rows in index order; a sidecar FILE.meta.json describes the sweep), or
+    /// FILE.parquet (with the `parquet` feature; the rows are journaled to FILE.parquet.rows.csv
+    /// while the sweep runs and converted when it completes).
     #[arg(long)]
     out: PathBuf,
     /// Rows drawn at random on the usable part of the ranges.
@@ -183,6 +185,67 @@ fn identity(command: &str, c: &Common, s: &Setup, header: &str, extra: Value) ->
     })
 }
 
+/// Where rows go: the CSV journal, and the Parquet file it becomes when complete.
+struct Output {
+    journal: PathBuf,
+    parquet: Option<PathBuf>,
+}
+
+impl Output {
+    fn new(out: &Path, resume: bool) -> Result<Output> {
+        let parquet = out.extension().is_some_and(|e| e == "parquet");
+        if parquet && !cfg!(feature = "parquet") {
+            return Err(usage(format!(
+                "--out {}: Parquet output needs the `parquet` feature (cargo build --release -p \
+                 dogfight-cli --features parquet); or write CSV",
+                out.display()
+            )));
+        }
+        let o = if parquet {
+            let mut j = out.as_os_str().to_owned();
+            j.push(".rows.csv");
+            Output {
+                journal: PathBuf::from(j),
+                parquet: Some(out.to_path_buf()),
+            }
+        } else {
+            Output {
+                journal: out.to_path_buf(),
+                parquet: None,
+            }
+        };
+        if let Some(p) = &o.parquet {
+            if p.exists() && !resume {
+                return Err(usage(format!(
+                    "--out {}: exists already: remove it first",
+                    p.display()
+                )));
+            }
+        }
+        check_out(&o.journal, resume)?;
+        Ok(o)
+    }
+
+    /// True when a Parquet sweep is already complete (nothing to do on --resume).
+    fn done(&self) -> bool {
+        self.parquet
+            .as_ref()
+            .is_some_and(|p| p.exists() && !self.journal.exists())
+    }
+
+    /// Converts the finished journal to Parquet (and removes it), if asked for.
+    fn finish(&self) -> Result<()> {
+        #[cfg(feature = "parquet")]
+        if let Some(p) = &self.parquet {
+            dogfight_io::sweep::csv_to_parquet(&self.journal, p).map_err(anyhow::Error::from)?;
+            std::fs::remove_file(&self.journal)
+                .with_context(|| self.journal.display().to_string())?;
+            eprintln!("converted to {}", p.display());
+        }
+        Ok(())
+    }
+}
+
 /// Fails early (before any work) when the output cannot be created.
 fn check_out(out: &Path, resume: bool) -> Result<()> {
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -319,7 +382,11 @@ fn backward(a: BackwardSweepArgs) -> Result<()> {
         )));
     }
     let d = design(c, a.grid.as_deref())?;
-    check_out(&c.out, c.resume)?;
+    let output = Output::new(&c.out, c.resume)?;
+    if output.done() {
+        eprintln!("{}: complete", c.out.display());
+        return Ok(());
+    }
     let header = backward_header();
     let id = identity(
         "sweep backward",
@@ -329,7 +396,8 @@ fn backward(a: BackwardSweepArgs) -> Result<()> {
         json!({ "grid": a.grid, "duration": a.duration }),
     );
     let rows = s.shard.rows(d.len());
-    let mut journal = Journal::open(&c.out, &header, id, rows.clone(), c.resume).map_err(usage)?;
+    let mut journal =
+        Journal::open(&output.journal, &header, id, rows.clone(), c.resume).map_err(usage)?;
     let start = journal.remaining().start;
     let r = s.params.capture_radius;
     fill_with_progress(&mut journal, s.threads, |i| {
@@ -343,9 +411,9 @@ fn backward(a: BackwardSweepArgs) -> Result<()> {
         rows.end,
         d.len(),
         rows.end - start,
-        c.out.display()
+        output.journal.display()
     );
-    Ok(())
+    output.finish()
 }
 
 /// The start states of an engagement sweep.
@@ -533,7 +601,11 @@ fn engage(a: EngageSweepArgs) -> Result<()> {
         Starts::Backward { design, .. } => design.len(),
         Starts::File(v) => v.len() as u64,
     };
-    check_out(&c.out, c.resume)?;
+    let output = Output::new(&c.out, c.resume)?;
+    if output.done() {
+        eprintln!("{}: complete", c.out.display());
+        return Ok(());
+    }
     let header = engage_header();
     let id = identity(
         "sweep engage",
@@ -547,7 +619,8 @@ fn engage(a: EngageSweepArgs) -> Result<()> {
     );
     let total = n_starts * pairs.len() as u64;
     let rows = s.shard.rows(total);
-    let mut journal = Journal::open(&c.out, &header, id, rows.clone(), c.resume).map_err(usage)?;
+    let mut journal =
+        Journal::open(&output.journal, &header, id, rows.clone(), c.resume).map_err(usage)?;
     let np = pairs.len() as u64;
     let r = s.params.capture_radius;
     let row = |k: u64| -> String {
@@ -620,8 +693,8 @@ fn engage(a: EngageSweepArgs) -> Result<()> {
     };
     fill_with_progress(&mut journal, s.threads, row)?;
     journal.finish().map_err(usage)?;
-    print_summary(&c.out, &pairs)?;
-    Ok(())
+    print_summary(&output.journal, &pairs)?;
+    output.finish()
 }
 
 /// One engagement: outcome, capture time, min range, its time, end time, started inside.

@@ -529,3 +529,68 @@ fn bad_sweep_input_is_refused_before_any_work() {
         assert!(!out.exists(), "{args:?} started work");
     }
 }
+
+#[cfg(feature = "parquet")]
+#[test]
+fn parquet_output_replaces_its_journal() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("b.parquet");
+    let o = out.to_str().unwrap();
+    run_ok(&[
+        "sweep",
+        "backward",
+        "--random",
+        "40",
+        "--duration",
+        "3",
+        "--out",
+        o,
+    ]);
+    let bytes = std::fs::read(&out).unwrap();
+    assert!(bytes.starts_with(b"PAR1") && bytes.ends_with(b"PAR1"));
+    assert!(!dir.path().join("b.parquet.rows.csv").exists());
+    // Complete: --resume has nothing to do; without it the file is not overwritten.
+    run_ok(&[
+        "sweep",
+        "backward",
+        "--random",
+        "40",
+        "--duration",
+        "3",
+        "--out",
+        o,
+        "--resume",
+    ]);
+    assert_eq!(std::fs::read(&out).unwrap(), bytes);
+    assert_bad_input(
+        &[
+            "sweep",
+            "backward",
+            "--random",
+            "40",
+            "--duration",
+            "3",
+            "--out",
+            o,
+        ],
+        "exists already",
+    );
+}
+
+#[cfg(not(feature = "parquet"))]
+#[test]
+fn parquet_output_needs_the_feature() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("b.parquet");
+    assert_bad_input(
+        &[
+            "sweep",
+            "backward",
+            "--random",
+            "4",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "`parquet` feature",
+    );
+}
