@@ -374,5 +374,8 @@ fn random_starts_are_solved_with_the_right_duration() {
         "rejected {}; right {right} of {regular} fold-free",
         d.rejected
     );
-    assert!(right as f64 >= 0.9 * regular as f64, "{right} of {regular}");
+    assert!(
+        right as f64 >= 0.95 * regular as f64,
+        "{right} of {regular}"
+    );
 }

@@ -432,6 +432,9 @@ impl OdeSystem<Var> for Sys<'_> {
     }
 }
 
+/// A flight as (t, `[x_P, x_E]`) at every update, from the start to capture.
+type FlightPath = Vec<(f64, [[f64; 6]; 2])>;
+
 /// What a path integration reports at each accepted step: t, the state, the branches.
 type StepHook<'a, S> = dyn FnMut(f64, &S, &[Option<bool>; 2]) + 'a;
 
@@ -936,17 +939,13 @@ impl Shooter {
         (g, ttg)
     }
 
-    /// [`Shooter::guesses`], and the pseudo-optimal flight as (t, states) at every update
-    /// if it captured.
+    /// [`Shooter::guesses`], and the flights that captured as (index of their guess, (t,
+    /// states) at every update).
     #[allow(clippy::type_complexity)]
     fn guesses_and_path(
         &self,
         target: &Target,
-    ) -> (
-        Vec<[f64; NX]>,
-        Option<f64>,
-        Option<Vec<(f64, [[f64; 6]; 2])>>,
-    ) {
+    ) -> (Vec<[f64; NX]>, Option<f64>, Vec<(usize, FlightPath)>) {
         let m = &self.model;
         let [xp, xe] = target.states;
         let kp = m.kinematics(Player::Pursuer, &xp);
@@ -958,7 +957,7 @@ impl Shooter {
         let ttg = time_to_go(r, v, self.capture_radius, fp - fe).value;
         let mut out = Vec::new();
         let horizon = ttg.map_or(30.0, |t| (3.0 * t).clamp(5.0, 30.0));
-        let mut path = None;
+        let mut paths = Vec::new();
         let eopts = EngageOptions {
             dt: 0.02,
             max_time: horizon,
@@ -973,19 +972,28 @@ impl Shooter {
             EngageProblem::from_states(m.clone(), target.states, self.capture_radius, eopts)
         {
             use crate::strategy::pseudo::{Pseudo, Variant};
-            let run = engage::simulate(
-                &ep,
-                &mut Pseudo::new(Variant::Pseudo),
-                &mut Pseudo::new(Variant::Pseudo),
-            );
-            if let Some(t) = run.capture_time {
+            use crate::strategy::pure_pursuit::PurePursuit;
+            use crate::strategy::Strategy;
+            // Pseudo vs pseudo first; then with either side on pure pursuit (full lift at
+            // or away from the line of sight), for starts from which the pseudo evader
+            // escapes the pseudo pursuer.
+            for pair in 0..3 {
+                let (mut pp, mut pe) = (Pseudo::new(Variant::Pseudo), Pseudo::new(Variant::Pseudo));
+                let (mut qp, mut qe) = (PurePursuit, PurePursuit);
+                let p: &mut dyn Strategy<Standard, 6> = if pair == 1 { &mut qp } else { &mut pp };
+                let e: &mut dyn Strategy<Standard, 6> = if pair == 2 { &mut qe } else { &mut pe };
+                let run = engage::simulate(&ep, p, e);
+                let Some(t) = run.capture_time else { continue };
                 if let Some(x) = self.unknowns_of_capture(&run.final_state, t) {
-                    out.push(x);
-                    let mut p: Vec<(f64, [[f64; 6]; 2])> =
+                    let mut path: Vec<(f64, [[f64; 6]; 2])> =
                         run.updates.iter().map(|u| (u.t, u.state)).collect();
-                    p.retain(|(tu, _)| *tu < t);
-                    p.push((t, run.final_state));
-                    path = Some(p);
+                    path.retain(|(tu, _)| *tu < t);
+                    path.push((t, run.final_state));
+                    paths.push((out.len(), path));
+                    out.push(x);
+                }
+                if pair == 0 {
+                    break;
                 }
             }
         }
@@ -1028,7 +1036,7 @@ impl Shooter {
                 ]);
             }
         }
-        (out, ttg, path)
+        (out, ttg, paths)
     }
 
     fn solve_cold(&self, target: &Target, budget: &mut Budget) -> Result<Extremal, SolveError> {
@@ -1057,49 +1065,59 @@ impl Shooter {
         budget: &mut Budget,
         all: bool,
     ) -> Result<Vec<Extremal>, SolveError> {
-        let (guesses, ttg, path) = self.guesses_and_path(target);
+        let (guesses, ttg, paths) = self.guesses_and_path(target);
         let mut last: Option<Failure> = None;
         let mut last_verify: Option<SolveError> = None;
         let mut found: Vec<Extremal> = Vec::new();
-        // The stages, in order: Newton from the pseudo-flight guess, continuation along
-        // that flight, Newton from the vectogram guesses, continuation in the target from
-        // each feasible guess and from the 1 s paths of all guesses (always near the
-        // sphere, so feasible whenever the terminal state is).
+        // The stages, in order: for each flight that captured, Newton from its capture
+        // state and continuation along it; Newton from the vectogram guesses; continuation
+        // in the target from each feasible guess and from the 1 s paths of all guesses
+        // (always near the sphere, so feasible whenever the terminal state is).
+        enum Stage {
+            Newton(usize),
+            Along(usize),
+            Feasible(usize),
+            Short(usize),
+        }
+        let mut stages = Vec::new();
+        for (k, (g, _)) in paths.iter().enumerate() {
+            stages.extend([Stage::Newton(*g), Stage::Along(k)]);
+        }
+        stages.extend((paths.len()..guesses.len()).map(Stage::Newton));
+        stages.extend((0..guesses.len()).map(Stage::Feasible));
+        stages.extend((0..guesses.len()).map(Stage::Short));
         let mut feasible = Vec::new();
-        let n_stages = guesses.len() + 1;
-        for stage in 0..n_stages + 2 * guesses.len() {
+        for stage in &stages {
             if budget.exhausted() {
                 break;
             }
-            let r = if stage == 1 {
-                match (&path, guesses.first()) {
-                    (Some(p), Some(xc)) => self.continuation_along(p, xc, budget),
-                    _ => continue,
+            let r = match *stage {
+                Stage::Along(k) => {
+                    let (g, p) = &paths[k];
+                    self.continuation_along(p, &guesses[*g], budget)
                 }
-            } else if stage < n_stages {
-                let Some(g) = guesses.get(if stage == 0 { 0 } else { stage - 1 }) else {
-                    continue;
-                };
-                let r = self.newton(target, g, self.options.tol, 20, budget, Method::Newton);
-                if let Err(f) = &r {
-                    if f.feasible_start {
-                        feasible.push(*g);
+                Stage::Newton(k) => {
+                    let g = &guesses[k];
+                    let r = self.newton(target, g, self.options.tol, 20, budget, Method::Newton);
+                    if let Err(f) = &r {
+                        if f.feasible_start {
+                            feasible.push(*g);
+                        }
                     }
+                    r
                 }
-                r
-            } else {
-                let k = stage - n_stages;
-                let g = if k < guesses.len() {
-                    match feasible.get(k) {
-                        Some(g) => *g,
-                        None => continue,
+                Stage::Feasible(k) => match feasible.get(k) {
+                    Some(g) => {
+                        let g = *g;
+                        self.continuation(target, &g, budget)
                     }
-                } else {
-                    let mut short = guesses[k - guesses.len()];
+                    None => continue,
+                },
+                Stage::Short(k) => {
+                    let mut short = guesses[k];
                     short[7] = short[7].min(1.0);
-                    short
-                };
-                self.continuation(target, &g, budget)
+                    self.continuation(target, &short, budget)
+                }
             };
             match r {
                 Ok(e) => {
