@@ -373,6 +373,13 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         .filter(|c| c.drawn_folds == Some(0))
         .collect();
     let right_regular = regular.iter().filter(|c| c.right).count();
+    let shortest_folded = drawn
+        .cases
+        .iter()
+        .zip(&results)
+        .filter(|(_, c)| c.drawn_folds != Some(0))
+        .map(|(case, _)| case.duration)
+        .fold(f64::INFINITY, f64::min);
     let mut reasons: std::collections::BTreeMap<String, [usize; 2]> = Default::default();
     for c in &results {
         if c.right {
@@ -405,8 +412,8 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         rep,
         "- of the {} drawn extremals without a fold (the determinant of the shooting Jacobian \
          keeps its sign along the path): {right_regular} ({:.1} %); the other {} have passed a \
-         fold (all of them long: folds appear beyond about 9 s), are not saddle points, and from \
-         their starts the solver either finds a different, fold-free extremal or fails;",
+         fold (the shortest of them {shortest_folded:.2} s long), are not saddle points, and \
+         from their starts the solver either finds a different, fold-free extremal or fails;",
         regular.len(),
         100.0 * right_regular as f64 / regular.len().max(1) as f64,
         n - regular.len()
@@ -443,7 +450,8 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         ]
         .map(|laws| study::play(&model, r, &case.start, laws, RANDOM_DT, t + 10.0))
     });
-    let play_fallbacks: usize = plays.iter().flatten().map(|p| p.fallbacks).sum();
+    let play_fallbacks: [usize; 3] =
+        core::array::from_fn(|k| plays.iter().map(|p| p[k].fallbacks).sum());
     let plays: Vec<[Option<f64>; 3]> = plays.iter().map(|p| p.map(|x| x.capture_time)).collect();
     let oo_err: Vec<f64> = chosen
         .iter()
@@ -466,8 +474,9 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
          {};\n- what the pursuer loses on the pseudo law against the optimal evader: {} ({} \
          escapes or timeouts; a negative loss would contradict the saddle point, {} of \
          them);\n- what the evader loses on the pseudo law against the optimal pursuer: {} ({} \
-         negative); updates at which an optimal player fell back to the pseudo law: \
-         {play_fallbacks}.",
+         negative).\n\nUpdates at which an optimal player found no solution and fell back to \
+         the pseudo law: {} in optimal vs optimal, {} in pseudo vs optimal, {} in optimal vs \
+         pseudo.",
         chosen.len(),
         chosen.len() - no_cap(0),
         stats(&oo_err),
@@ -476,6 +485,9 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         loss_p.iter().filter(|v| **v < -1e-3).count(),
         stats(&loss_e),
         loss_e.iter().filter(|v| **v < -1e-3).count(),
+        play_fallbacks[0],
+        play_fallbacks[1],
+        play_fallbacks[2],
     )?;
     let v = json!({
         "seconds": clock.elapsed().as_secs_f64(),
