@@ -101,3 +101,38 @@ fn solve_says_why_there_is_no_solution() {
         "max_time",
     );
 }
+
+#[test]
+fn simulate_optimal_vs_optimal_captures_at_the_solved_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = dogfight(&[
+        "backward",
+        "--model",
+        "standard",
+        "--terminal",
+        "900,0.1,0.1,0.1,700,-0.1,-0.1",
+        "--duration",
+        "6",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let init = dir.path().join("run4_6s.json");
+    std::fs::write(&init, &o.stdout).unwrap();
+    let o = dogfight(&[
+        "simulate",
+        "--initial",
+        init.to_str().unwrap(),
+        "--pursuer",
+        "optimal",
+        "--evader",
+        "optimal",
+        "--max-time",
+        "10",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["outcome"], "captured");
+    let tc = v["capture_time"].as_f64().unwrap();
+    assert!((tc - 6.0).abs() <= 0.01, "{tc}");
+}
