@@ -122,13 +122,16 @@ pub fn run(a: SolveArgs) -> Result<()> {
     let seconds = t0.elapsed().as_secs_f64();
     match result {
         Ok(found) => {
-            let k = saddle_index(&found).unwrap_or(0);
+            let saddle = saddle_index(&found);
+            let k = saddle.unwrap_or(0);
             let e = &found[k];
             if a.json {
                 let mut v = extremal_json(e);
                 v["converged"] = json!(true);
                 v["seconds"] = json!(seconds);
-                v["saddle"] = json!(k);
+                // null: every extremal found has passed a fold (none is a saddle point by
+                // the rule); the first is printed.
+                v["saddle"] = json!(saddle);
                 v["saddle_rule"] = json!(SADDLE_RULE);
                 v["extremals"] = Value::Array(found.iter().map(extremal_json).collect());
                 println!("{}", serde_json::to_string_pretty(&v)?);
@@ -151,6 +154,13 @@ pub fn run(a: SolveArgs) -> Result<()> {
                     e.folds.map_or("-".into(), |f| f.to_string()),
                     seconds
                 );
+                if saddle.is_none() {
+                    println!(
+                        "warning: this extremal has passed a fold of the field of extremals and \
+                         is not a saddle point by the Jacobi condition; no fold-free extremal \
+                         was found"
+                    );
+                }
                 if found.len() > 1 {
                     println!(
                         "{} extremals through this start (saddle point: #{k}):",
