@@ -41,10 +41,10 @@ impl<const K: usize> Dual<K> {
         Dual { re: f, eps }
     }
 
-    /// sin and cos.
+    /// sin and cos (by the libm crate, as the f64 standard model: platform-independent bits).
     #[inline]
     pub fn sin_cos(self) -> (Self, Self) {
-        let (s, c) = self.re.sin_cos();
+        let (s, c) = libm::sincos(self.re);
         (self.chain(s, c), self.chain(c, -s))
     }
 
@@ -78,7 +78,7 @@ impl<const K: usize> Dual<K> {
     /// asin.
     #[inline]
     pub fn asin(self) -> Self {
-        self.chain(self.re.asin(), 1.0 / (1.0 - self.re * self.re).sqrt())
+        self.chain(libm::asin(self.re), 1.0 / (1.0 - self.re * self.re).sqrt())
     }
 
     /// atan2(self, x).
@@ -91,7 +91,7 @@ impl<const K: usize> Dual<K> {
             *e = (xr * self.eps[k] - y * x.eps[k]) / d;
         }
         Dual {
-            re: y.atan2(xr),
+            re: libm::atan2(y, xr),
             eps,
         }
     }
