@@ -275,10 +275,14 @@ where
     let bar = if std::io::stderr().is_terminal() {
         let b = indicatif::ProgressBar::new(rest.end - rest.start);
         b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} rows  {per_sec}  ETA {eta}",
-            )
-            .expect("template"),
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} rows  {rate}  ETA {eta}")
+                .expect("template")
+                .with_key(
+                    "rate",
+                    |s: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+                        let _ = write!(w, "{:.0} rows/s", s.per_sec());
+                    },
+                ),
         );
         b
     } else {

@@ -594,3 +594,29 @@ fn parquet_output_needs_the_feature() {
         "`parquet` feature",
     );
 }
+
+#[test]
+fn progress_bar_on_a_terminal_only() {
+    // `script` runs the command on a pseudo-terminal (util-linux); without it, skip.
+    if Command::new("script").arg("--version").output().is_err() {
+        eprintln!("skipped: `script` (util-linux) is not installed, so no pseudo-terminal");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("tty.csv");
+    let cmd = format!(
+        "{} sweep backward --random 3000 --duration 2 --threads 1 --out {}",
+        env!("CARGO_BIN_EXE_dogfight"),
+        out.display()
+    );
+    let o = Command::new("script")
+        .args(["-qec", &cmd, "/dev/null"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let shown = String::from_utf8_lossy(&o.stdout);
+    assert!(shown.contains("rows/s") && shown.contains("ETA"), "{shown}");
+    assert!(shown.contains("/3000 rows"), "{shown}");
+    // The file is the same as without a terminal.
+    assert_eq!(rows(&read(&out)).len(), 3000);
+}
