@@ -339,3 +339,61 @@ fn reproduce_writes_report_and_results() {
     .unwrap();
     assert_eq!(&png[1..4], b"PNG");
 }
+
+#[test]
+fn escape_law_keeps_clear_of_the_sphere_from_the_escape_region() {
+    use dogfight_core::kind::escape::capture_margin;
+    use dogfight_core::kind::{classify_class, reduce, KindParams};
+    // Vectogram model, the evader's force the larger (D = -20 ft/s^2), closing fast on a
+    // crossing course from 15,000 ft: a start of the escape region (no valid root of 6-95;
+    // capture margin G < 0), from which the escape law must keep the range above R + |G|
+    // against any pursuer (docs/GAME_OF_KIND.md) while the range first closes.
+    let (fp, fe) = (160.0, 180.0);
+    let (pv, ev, chi) = (1000.0f64, 1100.0f64, 2.5f64);
+    let r = [12_000.0, 9_000.0, 0.0];
+    let v = [ev * chi.cos() - pv, ev * chi.sin(), 0.0];
+    let p = KindParams::from_forces(5000.0, fp, fe).unwrap();
+    let s = reduce(r, v);
+    assert!(
+        !classify_class(&p, &s).captured(),
+        "the start is in the escape region"
+    );
+    let g = capture_margin(&p, &s);
+    assert!(g < 0.0, "G = {g}");
+    let dir = tempfile::tempdir().unwrap();
+    let toml = dir.path().join("escape.toml");
+    std::fs::write(
+        &toml,
+        format!(
+            "model = \"vectogram\"\nmax_time = 30.0\n[pursuer]\nforce = {fp}\n[evader]\nforce = {fe}\n\
+             [initial.pursuer]\nx = 0.0\ny = 0.0\nz = 0.0\nv = {pv}\ngamma = 0.0\nchi = 0.0\n\
+             [initial.evader]\nx = {}\ny = {}\nz = 0.0\nv = {ev}\ngamma = 0.0\nchi = {chi}\n",
+            r[0], r[1]
+        ),
+    )
+    .unwrap();
+    for pursuer in ["vectogram", "pure-pursuit"] {
+        let o = dogfight(&[
+            "simulate",
+            "--initial",
+            toml.to_str().unwrap(),
+            "--pursuer",
+            pursuer,
+            "--evader",
+            "escape",
+            "--json",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_ne!(v["outcome"], "captured", "{pursuer}: {v}");
+        // The range closed for seconds before it opened: the test is not decided at t = 0.
+        assert!(v["min_range_time"].as_f64().unwrap() > 2.0, "{v}");
+        // The game of kind's guarantee: the range never drops below R + |G|.
+        let min = v["min_range"].as_f64().unwrap();
+        assert!(
+            min >= 5000.0 + g.abs() - 1.0,
+            "{pursuer}: min range {min}, R + |G| = {}",
+            5000.0 + g.abs()
+        );
+    }
+}

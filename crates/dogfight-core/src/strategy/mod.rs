@@ -95,11 +95,16 @@ pub trait Strategy<M: Model<N>, const N: usize>: Send {
 }
 
 /// The strategies by name, with the models each fits.
-pub const STRATEGIES: [(&str, &[ModelKind], &str); 8] = [
+pub const STRATEGIES: [(&str, &[ModelKind], &str); 9] = [
     (
         "vectogram",
         &[ModelKind::Vectogram],
         "closed-loop optimal law of the vectogram model (Eqs 6-95..6-98)",
+    ),
+    (
+        "escape",
+        &[ModelKind::Vectogram],
+        "game-of-kind escape law: push along (r + v tau)^ at the smallest valid root of 6-95, else at the most dangerous time (kind::escape)",
     ),
     (
         "pseudo",
@@ -202,6 +207,7 @@ pub fn vectogram_law(
     check_fits(name, ModelKind::Vectogram, field)?;
     match name {
         "vectogram" => Ok(Box::new(vectogram::VectogramLaw)),
+        "escape" => Ok(Box::new(crate::kind::escape::EscapeLaw)),
         "pure-pursuit" => Ok(Box::new(pure_pursuit::PurePursuitForce)),
         _ => Err(open_loop_needs_path(field)),
     }
