@@ -1024,7 +1024,7 @@ pub fn report_section(dir: &Path) -> Result<String> {
             out.pictures
                 .iter()
                 .filter(|p| p.ends_with(".svg"))
-                .map(|p| format!("kind/case{}/{p}", k + 1))
+                .map(|p| format!("[{p}](kind/case{}/{p})", k + 1))
                 .collect::<Vec<_>>()
                 .join(", ")
         ));
@@ -1036,6 +1036,9 @@ pub fn report_section(dir: &Path) -> Result<String> {
     let (files, jumps) = runs_overlay(&kdir, true)?;
     writeln!(rep, "\n### The root jumps of Runs 2 and 3\n")?;
     writeln!(rep, "With the terminal speeds of Runs 1-4, D > 0: there is no escape region, and the capture region is all of space; the structure that matters is the **jump surface**, where the first two valid roots (entry into and exit from the moving sphere of radius R + D tau^2/2) merge and vanish and the Value jumps to the former third root (the re-entry). But the pseudo law uses the *local* D = k_D (V_P^2 - V_E^2) C_Lmax (Eq. 7-6), which changes with the speeds along the path and can change sign; where it is negative the relevant surface is the barrier, and roots with R + D tau^2/2 <= 0 are spurious. Each engagement (standard model, pseudo law both sides, dt = 0.01 s, as above) is reduced to (rho, v_r, v_t) at every update and compared with the surface at that update's rho, v_r and D ({}):\n", files.iter().filter(|f| f.ends_with(".svg")).map(|f| format!("kind/{f}")).collect::<Vec<_>>().join(", "))?;
+    for f in files.iter().filter(|f| f.ends_with(".svg")) {
+        writeln!(rep, "![{f}](kind/{f})\n")?;
+    }
     for j in jumps {
         writeln!(rep, "- {j}")?;
     }
