@@ -457,9 +457,7 @@ fn cmd_simulate(a: SimulateArgs) -> Result<()> {
             strategy::zero_g_law,
         ),
         ModelKind::Vectogram => {
-            let f =
-                |a: &dogfight_core::Aircraft, v: f64| a.force.unwrap_or(a.k_d * v * v * a.cl_max);
-            let m = Vectogram::new([f(&params.pursuer, speeds[0]), f(&params.evader, speeds[1])]);
+            let m = Vectogram::from_speeds(&params, speeds);
             simulate_with(m, &ctx, strategy::vectogram_law)
         }
     }

@@ -671,16 +671,15 @@ fn engage(a: EngageSweepArgs) -> Result<()> {
                 en,
                 strategy::zero_g_law,
             ),
-            ModelKind::Vectogram => {
-                let force = |ac: &dogfight_core::Aircraft, v: f64| {
-                    ac.force.unwrap_or(ac.k_d * v * v * ac.cl_max)
-                };
-                let m = Vectogram::new([
-                    force(&s.params.pursuer, f[0].speed),
-                    force(&s.params.evader, f[1].speed),
-                ]);
-                play(m, f, r, opts, pn, en, strategy::vectogram_law)
-            }
+            ModelKind::Vectogram => play(
+                Vectogram::from_speeds(&s.params, [f[0].speed, f[1].speed]),
+                f,
+                r,
+                opts,
+                pn,
+                en,
+                strategy::vectogram_law,
+            ),
         });
         match result {
             Some(Ok(e)) => line.extend(e),

@@ -162,19 +162,23 @@ pub struct Track {
     pub capture_time: Option<f64>,
 }
 
-fn aircraft_frame<const N: usize, M: Model<N>>(
+/// Both aircraft at `t` from their model states and (where known) their controls.
+fn frame<const N: usize, M: Model<N>>(
     model: &M,
-    who: Player,
-    x: &[f64; N],
-    control: Option<&Control>,
-) -> AircraftFrame {
-    AircraftFrame {
-        flight: model.flight(who, x),
-        bank: match control {
-            Some(Control::Lift { cl, mu }) if *cl < 0.0 => Some((-mu.sin()).atan2(-mu.cos())),
-            Some(Control::Lift { mu, .. }) => Some(*mu),
-            _ => None,
-        },
+    t: f64,
+    states: [&[f64; N]; 2],
+    controls: Option<&[Control; 2]>,
+) -> Frame {
+    Frame {
+        t,
+        aircraft: Player::BOTH.map(|who| AircraftFrame {
+            flight: model.flight(who, states[who.index()]),
+            bank: match controls.map(|c| c[who.index()]) {
+                Some(Control::Lift { cl, mu }) if cl < 0.0 => Some((-mu.sin()).atan2(-mu.cos())),
+                Some(Control::Lift { mu, .. }) => Some(mu),
+                _ => None,
+            },
+        }),
     }
 }
 
@@ -192,22 +196,24 @@ impl Track {
             .samples
             .iter()
             .rev()
-            .map(|s| Frame {
-                t: s.t + sol.duration,
-                aircraft: Player::BOTH.map(|who| {
-                    aircraft_frame(model, who, s.state(who), Some(&s.controls[who.index()]))
-                }),
+            .map(|s| {
+                frame(
+                    model,
+                    s.t + sol.duration,
+                    [s.state(Player::Pursuer), s.state(Player::Evader)],
+                    Some(&s.controls),
+                )
             })
             .collect();
         // A recording at least holds the two ends.
         if frames.is_empty() {
             for s in [&sol.start, &sol.terminal] {
-                frames.push(Frame {
-                    t: s.t + sol.duration,
-                    aircraft: Player::BOTH.map(|who| {
-                        aircraft_frame(model, who, s.state(who), Some(&s.controls[who.index()]))
-                    }),
-                });
+                frames.push(frame(
+                    model,
+                    s.t + sol.duration,
+                    [s.state(Player::Pursuer), s.state(Player::Evader)],
+                    Some(&s.controls),
+                ));
             }
         }
         Track {
@@ -228,31 +234,12 @@ impl Track {
         let mut frames: Vec<Frame> = sol
             .updates
             .iter()
-            .map(|u| Frame {
-                t: u.t,
-                aircraft: Player::BOTH.map(|who| {
-                    aircraft_frame(
-                        model,
-                        who,
-                        &u.state[who.index()],
-                        Some(&u.controls[who.index()]),
-                    )
-                }),
-            })
+            .map(|u| frame(model, u.t, [&u.state[0], &u.state[1]], Some(&u.controls)))
             .collect();
         if frames.last().map_or(true, |f| f.t < sol.end_time) {
-            let last = sol.updates.last().map(|u| u.controls);
-            frames.push(Frame {
-                t: sol.end_time,
-                aircraft: Player::BOTH.map(|who| {
-                    aircraft_frame(
-                        model,
-                        who,
-                        &sol.final_state[who.index()],
-                        last.as_ref().map(|c| &c[who.index()]),
-                    )
-                }),
-            });
+            let last = sol.updates.last().map(|u| &u.controls);
+            let [p, e] = &sol.final_state;
+            frames.push(frame(model, sol.end_time, [p, e], last));
         }
         Track {
             label: label.to_string(),

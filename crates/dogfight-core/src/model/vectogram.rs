@@ -81,10 +81,13 @@ impl Vectogram {
     /// The model for a terminal state: F = the configured force, or by default each player's
     /// maximum specific lift at termination, F = k_D V(t_f)^2 C_Lmax (Eqs 6-99, 6-100).
     pub fn from_terminal(params: &crate::GameParams, terminal: &crate::TerminalState) -> Self {
+        Self::from_speeds(params, [terminal.pursuer.speed, terminal.evader.speed])
+    }
+
+    /// The model whose forces are each aircraft's `force` where given, else
+    /// F = k_D V^2 C_Lmax at the speed V given here (pursuer, evader).
+    pub fn from_speeds(params: &crate::GameParams, speeds: [f64; 2]) -> Self {
         let f = |a: &crate::Aircraft, v: f64| a.force.unwrap_or(a.k_d * v * v * a.cl_max);
-        Vectogram::new([
-            f(&params.pursuer, terminal.pursuer.speed),
-            f(&params.evader, terminal.evader.speed),
-        ])
+        Vectogram::new([f(&params.pursuer, speeds[0]), f(&params.evader, speeds[1])])
     }
 }
