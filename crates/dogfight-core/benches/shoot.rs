@@ -8,7 +8,10 @@
 //!   0.01 s update with both players' initial controls held, solved by chord steps from the
 //!   previous extremal shifted by 0.01 s with its Jacobian;
 //! - `warm_offset`: the state 9.99 s before capture on the same extremal, from the guess
-//!   with T off by 1e-4 s (the case `bench/scipy_solve.py --warm` times).
+//!   with T off by 1e-4 s (the case `bench/scipy_solve.py --warm` times);
+//! - `shoot_run3/all`: `Shooter::solve_all` from Run 3's 10 s start (every stage, branch
+//!   switching at the folds, each extremal verified with folds and conjugate points
+//!   counted: finds the fold-free extremal and the thesis's one past its fold).
 //!
 //!     cargo bench -p dogfight-core --bench shoot
 
@@ -89,6 +92,15 @@ fn bench(c: &mut Criterion) {
                     .unwrap(),
             )
         })
+    });
+    g.finish();
+    let mut g = c.benchmark_group("shoot_run3");
+    g.sample_size(10);
+    let s3 = start(&model, 3, 10.0);
+    let n = full.solve_all(&s3).unwrap().len();
+    eprintln!("all: {n} extremals from Run 3's start");
+    g.bench_function("all", |b| {
+        b.iter(|| black_box(full.solve_all(black_box(&s3)).unwrap()))
     });
     g.finish();
 }

@@ -11,7 +11,9 @@ use dogfight_core::model::{Model, Standard};
 use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
 use dogfight_core::solve::shoot::ad::standard_rates;
 use dogfight_core::solve::shoot::dual::Dual;
-use dogfight_core::solve::shoot::{wrap, ShootOptions, Shooter, SolveError, NX};
+use dogfight_core::solve::shoot::{
+    saddle_index, wrap, Extremal, Method, ShootOptions, Shooter, SolveError, NX,
+};
 use dogfight_core::{GameParams, Player, TerminalParams};
 
 fn model() -> Standard {
@@ -118,6 +120,11 @@ fn dual_rates_agree_with_the_f64_path_and_finite_differences() {
     }
 }
 
+fn same(a: &Extremal, b: &Extremal) -> bool {
+    close_to(&a.terminal.to_array(), &b.terminal.to_array(), 1e-6)
+        && (a.duration - b.duration).abs() <= 1e-6
+}
+
 fn close_to(got: &[f64; 7], want: &[f64; 7], tol: f64) -> bool {
     (0..7).all(|k| {
         let d = if k == 3 || k == 6 {
@@ -139,8 +146,9 @@ fn thesis_runs_are_recovered_from_their_10_s_starts() {
         let e = if run == 2 {
             // Run 3's 10 s extremal has passed a fold of the field of extremals (det of the
             // shooting Jacobian changes sign near 9.7 s): the cold solve finds the fold-free
-            // extremal through the same start (T ~ 10.012 s), a different, exact one, and
-            // the thesis extremal is recovered from a start near it.
+            // extremal through the same start (T ~ 10.012 s), a different, exact one;
+            // solve_all lists the thesis extremal too, reached by branch switching at the
+            // fold from the fold-free one (and it is recovered from a start near it).
             assert_eq!(folds, 1, "run 3 folds");
             let cold = shooter.solve(&start).unwrap();
             assert_eq!(cold.folds, Some(0));
@@ -151,7 +159,29 @@ fn thesis_runs_are_recovered_from_their_10_s_starts() {
             for v in near.iter_mut() {
                 *v *= 1.0 + 1e-3;
             }
-            shooter.solve_from(&start, &near).unwrap()
+            let warm = shooter.solve_from(&start, &near).unwrap();
+            assert!(close_to(&warm.terminal.to_array(), s, 1e-6));
+            let all = shooter.solve_all(&start).unwrap();
+            assert!(all.len() >= 2, "{} extremals", all.len());
+            assert!(
+                all.iter().any(|e| same(e, &cold)),
+                "the fold-free one is listed"
+            );
+            let thesis: Vec<_> = all
+                .iter()
+                .filter(|e| {
+                    close_to(&e.terminal.to_array(), s, 1e-6) && (e.duration - 10.0).abs() <= 1e-6
+                })
+                .collect();
+            assert_eq!(
+                thesis.len(),
+                1,
+                "the thesis extremal is listed once: {all:?}"
+            );
+            assert_eq!(thesis[0].folds, Some(1));
+            assert_eq!(thesis[0].method, Method::Branch);
+            assert_eq!(saddle_index(&all).map(|k| same(&all[k], &cold)), Some(true));
+            thesis[0].clone()
         } else {
             assert_eq!(folds, 0, "run {} folds", run + 1);
             shooter
@@ -347,35 +377,329 @@ fn optimal_vs_optimal_captures_at_the_solved_time() {
 #[test]
 fn random_starts_are_solved_with_the_right_duration() {
     use dogfight_core::solve::shoot::study::{draw, solve_case, StartRange};
+    use rayon::prelude::*;
     let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
-    let d = draw(&model(), 5000.0, &StartRange::default(), 60, 2026);
-    assert_eq!(d.cases.len(), 60);
+    // The reproduction report's draw (dogfight-cli solve_cmd.rs: RANDOM_STARTS starts,
+    // RANDOM_SEED): the shares it reports are the ones asserted here.
+    let d = draw(&model(), 5000.0, &StartRange::default(), 300, 1971);
+    assert_eq!(d.cases.len(), 300);
+    let results: Vec<_> = d
+        .cases
+        .par_iter()
+        .map(|c| solve_case(&shooter, c))
+        .collect();
     let mut right = 0;
     let mut regular = 0;
-    for (i, c) in d.cases.iter().enumerate() {
-        let r = solve_case(&shooter, c);
+    let mut listed = 0;
+    for (i, (c, r)) in d.cases.iter().zip(&results).enumerate() {
+        listed += usize::from(r.listed);
         if r.drawn_folds == Some(0) {
             regular += 1;
             right += usize::from(r.right);
         }
-        eprintln!(
-            "case {i}: T {:.3} folds {:?} right {} {:.3} s {:?}",
-            c.duration,
-            r.drawn_folds,
-            r.right,
-            r.seconds,
-            r.result
-                .as_ref()
-                .map(|e| (e.duration, e.iterations, e.method))
-                .map_err(|e| e.reason())
-        );
+        if !r.right {
+            eprintln!(
+                "case {i}: T {:.3} folds {:?} listed {} ({:?} extremals) {:.3} s {:?}",
+                c.duration,
+                r.drawn_folds,
+                r.listed,
+                r.all_count,
+                r.seconds,
+                r.result
+                    .as_ref()
+                    .map(|e| (e.duration, e.folds, e.method))
+                    .map_err(|e| e.reason())
+            );
+        }
     }
     eprintln!(
-        "rejected {}; right {right} of {regular} fold-free",
-        d.rejected
+        "rejected {}; right {right} of {regular} fold-free; drawn extremal listed by solve_all \
+         {listed} of {}",
+        d.rejected,
+        d.cases.len()
     );
     assert!(
         right as f64 >= 0.95 * regular as f64,
         "{right} of {regular}"
     );
+    // The drawn extremal (S and T within 1e-6), fold or no fold, is found.
+    assert!(
+        listed as f64 >= 0.95 * d.cases.len() as f64,
+        "{listed} of {}",
+        d.cases.len()
+    );
+}
+
+/// The pursuer's start after `duration` s of backward flight from the reply family's
+/// terminal state (solve/shoot/jacobi.rs) at parameters `a` = (V, gamma, chi, theta, phi,
+/// delta), built independently: the opponent's terminal flight extrapolated to first order
+/// in delta from its rates at capture, the terminal costates from the game's own
+/// transversality (BackwardProblem), the player's half of the backward solve.
+fn reply_start(s: &[f64; 7], duration: f64, who: Player, a: &[f64; 6]) -> [f64; 6] {
+    use dogfight_core::model::Flight;
+    let m = model();
+    let nominal = TerminalParams::new(*s).terminal_state(5000.0);
+    let bp = BackwardProblem::new(
+        m.clone(),
+        nominal,
+        5000.0,
+        duration,
+        BackwardOptions::default(),
+    )
+    .unwrap();
+    let y = *bp.terminal_augmented();
+    let other = match who {
+        Player::Pursuer => Player::Evader,
+        Player::Evader => Player::Pursuer,
+    };
+    let opp = other.index();
+    let (xo, lo) = (y[2 * opp], y[2 * opp + 1]);
+    let u = m.optimal_control_limit(other, &xo, &lo).unwrap();
+    let rate = m.dynamics(other, &xo, &u);
+    let d = a[5];
+    let opp_flight = Flight {
+        pos: [
+            xo[0] + d * rate[0],
+            xo[1] + d * rate[1],
+            xo[2] + d * rate[2],
+        ],
+        speed: xo[3] + d * rate[3],
+        gamma: xo[4] + d * rate[4],
+        chi: xo[5] + d * rate[5],
+    };
+    let l = [a[3].cos() * a[4].cos(), a[3].cos() * a[4].sin(), a[3].sin()];
+    let sign = if who == Player::Pursuer { -1.0 } else { 1.0 };
+    let own = Flight {
+        pos: core::array::from_fn(|k| opp_flight.pos[k] + sign * 5000.0 * l[k]),
+        speed: a[0],
+        gamma: a[1],
+        chi: a[2],
+    };
+    let ts = match who {
+        Player::Pursuer => dogfight_core::game::TerminalState {
+            pursuer: own,
+            evader: opp_flight,
+        },
+        Player::Evader => dogfight_core::game::TerminalState {
+            pursuer: opp_flight,
+            evader: own,
+        },
+    };
+    let o = BackwardOptions {
+        record: Record::Ends,
+        ode: dogfight_core::ode::Options {
+            rtol: 1e-12,
+            atol: 1e-12,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let p = BackwardProblem::new(m, ts, 5000.0, duration + d, o).unwrap();
+    let sol = backward::solve(&p);
+    assert_eq!(sol.stop, Stop::Completed);
+    sol.start.y[2 * who.index()]
+}
+
+#[test]
+fn reply_fields_match_finite_differences() {
+    // Each player's field Jacobian (the conjugate-point test of jacobi.rs) against central
+    // differences of an independent construction of the same family.
+    let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
+    for s in [THESIS_RUNS[0], THESIS_RUNS[2]] {
+        let t = 6.0;
+        let x: [f64; 8] = core::array::from_fn(|k| if k < 7 { s[k] } else { t });
+        let jac = shooter.reply_jacobian(&x).unwrap();
+        for who in Player::BOTH {
+            let i = who.index();
+            let a0 = match who {
+                Player::Pursuer => [s[0], s[1], 0.0, s[2], s[3], 0.0],
+                Player::Evader => [s[4], s[5], s[6], s[2], s[3], 0.0],
+            };
+            let steps = [1e-3, 1e-6, 1e-6, 1e-6, 1e-6, 1e-5];
+            for k in 0..6 {
+                let (mut ap, mut am) = (a0, a0);
+                ap[k] += steps[k];
+                am[k] -= steps[k];
+                let (xp, xm) = (reply_start(&s, t, who, &ap), reply_start(&s, t, who, &am));
+                for r in 0..6 {
+                    let fd = (xp[r] - xm[r]) / (2.0 * steps[k]);
+                    let col: Vec<f64> = (0..6).map(|q| jac[i][q][k].abs()).collect();
+                    let scale = col.iter().fold(1e-9f64, |a, b| a.max(*b));
+                    assert!(
+                        (fd - jac[i][r][k]).abs() <= 1e-7 * scale,
+                        "{who:?} d x{r} / d a{k}: fd {fd} exact {} (column scale {scale})",
+                        jac[i][r][k]
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// One player's open-loop reply with its bank angle perturbed by sum_k c_k sin(k pi t / T).
+struct BankPerturbed {
+    inner: dogfight_core::strategy::open_loop::OpenLoop<Standard, 6>,
+    c: Vec<f64>,
+    duration: f64,
+}
+
+impl dogfight_core::strategy::Strategy<Standard, 6> for BankPerturbed {
+    fn name(&self) -> &'static str {
+        "bank-perturbed"
+    }
+    fn decide(
+        &mut self,
+        obs: &dogfight_core::strategy::Observation<'_, Standard, 6>,
+    ) -> dogfight_core::strategy::Decision<dogfight_core::model::Lift> {
+        let mut d = self.inner.decide(obs);
+        let s = (obs.t / self.duration).clamp(0.0, 1.0);
+        for (k, c) in self.c.iter().enumerate() {
+            d.control.mu += c * (std::f64::consts::PI * (k + 1) as f64 * s).sin();
+        }
+        d
+    }
+    fn is_open_loop(&self) -> bool {
+        true
+    }
+}
+
+/// Capture time when `who` flies its open-loop control with the bank perturbation `c`
+/// against the opponent's unperturbed open-loop control, both from the extremal (S, T).
+fn perturbed_capture(s: &[f64; 7], duration: f64, who: Player, c: &[f64]) -> f64 {
+    use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem};
+    use dogfight_core::strategy::open_loop::OpenLoop;
+    use dogfight_core::strategy::Strategy;
+    let tight = dogfight_core::ode::Options {
+        rtol: 1e-11,
+        atol: 1e-11,
+        ..Default::default()
+    };
+    let o = BackwardOptions {
+        record: Record::Every(0.01),
+        ode: tight,
+        ..Default::default()
+    };
+    let t = TerminalParams::new(*s).terminal_state(5000.0);
+    let sol = backward::solve(&BackwardProblem::new(model(), t, 5000.0, duration, o).unwrap());
+    let ep = EngageProblem::from_states(
+        model(),
+        [sol.start.y[0], sol.start.y[2]],
+        5000.0,
+        EngageOptions {
+            max_time: duration + 5.0,
+            ode: tight,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let mut plain = OpenLoop::new(model(), &sol);
+    let mut bent = BankPerturbed {
+        inner: OpenLoop::new(model(), &sol),
+        c: c.to_vec(),
+        duration,
+    };
+    let (p, e): (
+        &mut dyn Strategy<Standard, 6>,
+        &mut dyn Strategy<Standard, 6>,
+    ) = match who {
+        Player::Pursuer => (&mut bent, &mut plain),
+        Player::Evader => (&mut plain, &mut bent),
+    };
+    engage::simulate(&ep, p, e)
+        .capture_time
+        .unwrap_or(f64::INFINITY)
+}
+
+/// Gradient and Hessian of the capture time in the coefficients of `who`'s bank
+/// perturbation (central differences, step 0.002 rad; the capture time is strongly curved, so larger
+/// steps misjudge the pursuer's curvature).
+#[allow(clippy::needless_range_loop)]
+fn capture_time_hessian(s: &[f64; 7], t: f64, who: Player, n: usize) -> (Vec<f64>, Vec<Vec<f64>>) {
+    let eps = 0.002;
+    let j0 = perturbed_capture(s, t, who, &vec![0.0; n]);
+    let at = |i: usize, a: f64, j: usize, b: f64| {
+        let mut c = vec![0.0; n];
+        c[i] += a;
+        c[j] += b;
+        perturbed_capture(s, t, who, &c)
+    };
+    let mut h = vec![vec![0.0; n]; n];
+    let mut g = vec![0.0; n];
+    for i in 0..n {
+        let (jp, jm) = (at(i, eps, i, 0.0), at(i, -eps, i, 0.0));
+        g[i] = (jp - jm) / (2.0 * eps);
+        h[i][i] = (jp - 2.0 * j0 + jm) / (eps * eps);
+        for j in 0..i {
+            h[i][j] = (at(i, eps, j, eps) - at(i, eps, j, -eps) - at(i, -eps, j, eps)
+                + at(i, -eps, j, -eps))
+                / (4.0 * eps * eps);
+            h[j][i] = h[i][j];
+        }
+    }
+    (g, h)
+}
+
+/// Whether the symmetric matrix is positive definite (Cholesky).
+fn positive_definite(a: &[Vec<f64>]) -> bool {
+    let n = a.len();
+    let mut l = vec![vec![0.0; n]; n];
+    for i in 0..n {
+        for j in 0..=i {
+            let s: f64 = a[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>();
+            if i == j {
+                if s <= 0.0 {
+                    return false;
+                }
+                l[i][i] = s.sqrt();
+            } else {
+                l[i][j] = s / l[j][j];
+            }
+        }
+    }
+    true
+}
+
+#[test]
+fn conjugate_points_are_confirmed_by_perturbed_replies() {
+    // Jacobi's test (jacobi.rs) against brute force: with the opponent's open-loop play
+    // fixed, vary a player's bank angle by four smooth perturbations and look at the capture
+    // time's curvature. Run 1's evader has a conjugate point about 7.5 s before capture:
+    // on the 6 s extremal its reply is a strict local maximum of the capture time (Hessian
+    // negative definite), on the 10 s one some perturbation delays capture (positive
+    // curvature). The pursuer has none: its reply stays a local minimum at 10 s.
+    let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
+    let s = THESIS_RUNS[0];
+    let n = 4;
+    for (t, who, conjugate) in [
+        (6.0, Player::Evader, false),
+        (10.0, Player::Evader, true),
+        (10.0, Player::Pursuer, false),
+    ] {
+        let x: [f64; 8] = core::array::from_fn(|k| if k < 7 { s[k] } else { t });
+        let conj = shooter.conjugate_points(&x).unwrap();
+        let count = match who {
+            Player::Pursuer => conj.pursuer,
+            Player::Evader => conj.evader,
+        };
+        assert_eq!(count > 0, conjugate, "T {t} {who:?}: {conj:?}");
+        let (g, h) = capture_time_hessian(&s, t, who, n);
+        eprintln!("T {t} {who:?}: {conj:?}; gradient {g:?}; Hessian {h:?}");
+        // First-order optimality of the unperturbed reply (the bank angle is unconstrained).
+        let hmax = h.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+        assert!(
+            g.iter().all(|v| v.abs() <= 1e-3 * hmax.max(1.0)),
+            "gradient {g:?}"
+        );
+        // The evader maximises, the pursuer minimises.
+        let sign = if who == Player::Evader { -1.0 } else { 1.0 };
+        let hs: Vec<Vec<f64>> = h
+            .iter()
+            .map(|r| r.iter().map(|v| sign * v).collect())
+            .collect();
+        assert_eq!(
+            positive_definite(&hs),
+            !conjugate,
+            "T {t} {who:?}: Hessian {h:?}"
+        );
+    }
 }

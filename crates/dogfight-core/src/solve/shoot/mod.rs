@@ -37,11 +37,28 @@
 //! Newton at each step. Every solve is bounded in iterations and in wall-clock time and
 //! ends in an [`Extremal`] or a classified [`SolveError`].
 //!
+//! When nothing converges, the Newton homotopy f(x) = lambda f(g) from each guess g is
+//! followed by pseudo-arclength continuation, which passes the turning points (folds) where
+//! the natural continuation stops.
+//!
+//! # Several extremals, folds and the saddle point
+//!
+//! Long extremals (here from about 7 s) pass folds of the field of extremals: the
+//! determinant of d(start)/d(S, t) changes sign along them, and several extremals run
+//! through one start. [`Shooter::solve_all`] lists them: besides the stages of the cold
+//! solve it switches branches at the folds, from every extremal found, by pseudo-arclength
+//! continuation along rays of the target ([`Shooter::branches`]; this is how it finds Run
+//! 3's 10 s thesis extremal from the fold-free one through the same start). Each extremal
+//! carries its fold count ([`Shooter::count_folds`]), the players' conjugate points as
+//! replies to open-loop play ([`jacobi`]), and [`saddle_index`] picks the saddle point by
+//! [`SADDLE_RULE`].
+//!
 //! A backward path that enters the capture sphere before t_f, or leaves the domain limits,
 //! is no solution: such trial points are rejected by the line search.
 
 pub mod ad;
 pub mod dual;
+pub mod jacobi;
 pub mod study;
 
 use std::time::{Duration, Instant};
@@ -150,6 +167,10 @@ pub enum Method {
     Newton,
     /// Continuation in the target from a guess.
     Continuation,
+    /// Branch switching at a fold from another extremal ([`Shooter::solve_all`]).
+    Branch,
+    /// The Newton homotopy from a guess, followed by pseudo-arclength continuation.
+    Homotopy,
 }
 
 /// An open-loop minimax trajectory through the given start state.
@@ -175,6 +196,9 @@ pub struct Extremal {
     /// Sign changes of det d(residual)/d(S, t) along the path, t from 0 to T: a fold of the
     /// field of extremals (a conjugate point) passed; `None` if not counted.
     pub folds: Option<usize>,
+    /// Each player's conjugate points along the path as a reply to the opponent's
+    /// open-loop play ([`jacobi`]); counted with the folds.
+    pub conjugate: Option<jacobi::Conjugate>,
     /// The check of the solution, if made.
     pub verification: Option<Verification>,
 }
@@ -440,6 +464,33 @@ type StepHook<'a, S> = dyn FnMut(f64, &S, &[Option<bool>; 2]) + 'a;
 
 /// The largest number of lift-saturation switches on one path.
 const MAX_SWITCHES: usize = 500;
+
+/// Scales of the unknowns (S1..S7, T) in the arclength of the branch rays: speeds in
+/// 1000 ft/s, angles in rad, T in 10 s.
+const ARC_SCALE: [f64; NX] = [1000.0, 1.0, 1.0, 1.0, 1000.0, 1.0, 1.0, 10.0];
+/// Number of ray directions (each both ways): the left singular vectors of the smallest
+/// singular values of the Jacobian.
+const RAY_DIRECTIONS: usize = 4;
+/// First arclength step of a branch ray.
+const RAY_STEP: f64 = 0.05;
+/// Largest arclength step of a branch ray.
+const RAY_MAX_STEP: f64 = 0.25;
+/// A ray stops when its step falls below this.
+const RAY_MIN_STEP: f64 = 1e-4;
+/// Largest arclength of a branch ray.
+const RAY_MAX_ARC: f64 = 2.0;
+/// Largest number of steps of a branch ray.
+const RAY_MAX_STEPS: usize = 40;
+/// Corrector iterations per step of a branch ray.
+const RAY_CORRECTOR_ITERATIONS: usize = 6;
+/// Iteration allowance (corrector and Newton iterations) of the branch switching of
+/// [`Shooter::solve_all`], over all its rays.
+const BRANCH_ITERATIONS: usize = 1500;
+/// Largest arclength of the Newton homotopy from one guess.
+const HOMOTOPY_MAX_ARC: f64 = 6.0;
+/// Residual at which a corrector step is accepted (the crossing is then polished to the
+/// solver's tolerance by Newton at the target).
+const RAY_TOL: f64 = 1e-9;
 
 impl Shooter {
     /// A solver for `model` and capture radius R.
@@ -816,6 +867,7 @@ impl Shooter {
                         start: ev.start,
                         jacobian: *jacobian,
                         folds: None,
+                        conjugate: None,
                         verification: None,
                     });
                 }
@@ -1138,6 +1190,81 @@ impl Shooter {
                 Err(f) => last = Some(f),
             }
         }
+        if found.is_empty() {
+            // The Newton homotopy f(x) = lambda f(g) from each guess g (lambda from 1 to 0),
+            // followed by pseudo-arclength continuation, so that it passes the folds where
+            // the natural-parameter continuation in the target stops.
+            let mut arcs = Budget {
+                iterations: 0,
+                max_iterations: BRANCH_ITERATIONS,
+                start: budget.start,
+                max_time: budget.max_time,
+            };
+            let mut starts: Vec<[f64; NX]> = guesses.clone();
+            starts.extend(guesses.iter().map(|g| {
+                let mut g = *g;
+                g[7] = g[7].min(1.0);
+                g
+            }));
+            for g in &starts {
+                if arcs.exhausted() {
+                    break;
+                }
+                let Ok(ev) = self.eval(g, false, None) else {
+                    continue;
+                };
+                let f0 = self.residual(&ev.q, target);
+                let Some(x) = self.trace_ray(target, (g, 1.0), &f0, HOMOTOPY_MAX_ARC, &mut arcs)
+                else {
+                    continue;
+                };
+                let Ok(e) = self.newton(
+                    target,
+                    &x,
+                    self.options.tol,
+                    20,
+                    &mut arcs,
+                    Method::Homotopy,
+                ) else {
+                    continue;
+                };
+                match self.finish(target, e) {
+                    Ok(e) => {
+                        let regular = e.folds.map_or(true, |f| f == 0);
+                        found.push(e);
+                        if regular || !all {
+                            break;
+                        }
+                    }
+                    Err(v) => last_verify = Some(v),
+                }
+            }
+        }
+        if all {
+            // Branch switching: from every extremal found (new ones included), follow the
+            // rays of the target that lead to the nearest folds ([`Shooter::branches`]),
+            // with an iteration allowance of their own.
+            let mut rays = Budget {
+                iterations: 0,
+                max_iterations: BRANCH_ITERATIONS,
+                start: budget.start,
+                max_time: budget.max_time,
+            };
+            let mut k = 0;
+            while k < found.len() && !rays.exhausted() {
+                let from = found[k].clone();
+                for e in self.branches(target, &from, &mut rays) {
+                    if found.iter().any(|f| same_extremal(f, &e)) {
+                        continue;
+                    }
+                    match self.finish(target, e) {
+                        Ok(e) => found.push(e),
+                        Err(v) => last_verify = Some(v),
+                    }
+                }
+                k += 1;
+            }
+        }
         if !found.is_empty() {
             return Ok(found);
         }
@@ -1309,6 +1436,153 @@ impl Shooter {
         Err(last)
     }
 
+    /// Branch switching from a known extremal `from` through the target: the other extremals
+    /// through the same start that meet `from` at a fold of the field of extremals.
+    ///
+    /// Near a fold two extremals through nearby starts merge and vanish, so the target is
+    /// moved along a ray, f(x) = lambda d (f the scaled residual), and the solution curve
+    /// (x, lambda) is followed by pseudo-arclength continuation (Keller's method: Euler
+    /// predictor along the tangent of [df/dx, -d], Newton corrector on the bordered system),
+    /// which passes the turning point where the extremal meets its partner; where lambda
+    /// returns to 0 the curve is on the partner, which Newton then polishes at the target
+    /// itself. The rays are d = +-u for the left singular vectors u of the two smallest
+    /// singular values of the (column-scaled) Jacobian at `from`: the directions in which the
+    /// start moves fastest towards a fold. Each ray is bounded in steps and arclength.
+    fn branches(&self, target: &Target, from: &Extremal, budget: &mut Budget) -> Vec<Extremal> {
+        let mut js = from.jacobian;
+        for row in &mut js {
+            for (k, v) in row.iter_mut().enumerate() {
+                *v *= ARC_SCALE[k];
+            }
+        }
+        let Some(dirs) = smallest_left_singular::<RAY_DIRECTIONS>(&js) else {
+            return Vec::new();
+        };
+        let x0 = from.unknowns();
+        let mut out: Vec<Extremal> = Vec::new();
+        for d in dirs {
+            for sign in [1.0, -1.0] {
+                if budget.exhausted() {
+                    return out;
+                }
+                let d = d.map(|v| sign * v);
+                let Some(guess) = self.trace_ray(target, (&x0, 0.0), &d, RAY_MAX_ARC, budget)
+                else {
+                    continue;
+                };
+                if let Ok(e) =
+                    self.newton(target, &guess, self.options.tol, 20, budget, Method::Branch)
+                {
+                    if !same_extremal(&e, from) && !out.iter().any(|f| same_extremal(f, &e)) {
+                        out.push(e);
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Follows the curve f(x) = lambda d (f the scaled residual) by pseudo-arclength
+    /// continuation from (x0, lam0), a point on it, with lambda first moving towards 0
+    /// when lam0 is not 0 and first increasing when it is, until lambda changes sign;
+    /// returns the point there (linear interpolation between the two steps), or `None` when
+    /// the bounds (`max_arc`, [`RAY_MAX_STEPS`], the budget) end the curve first.
+    fn trace_ray(
+        &self,
+        target: &Target,
+        (x0, lam0): (&[f64; NX], f64),
+        d: &[f64; NX],
+        max_arc: f64,
+        budget: &mut Budget,
+    ) -> Option<[f64; NX]> {
+        const N: usize = NX + 1;
+        // y = (x / ARC_SCALE, lambda); G(y) = f(x) - lambda d and its Jacobian.
+        let eval = |y: &[f64; N]| -> Option<([f64; NX], [[f64; N]; NX])> {
+            let x: [f64; NX] = core::array::from_fn(|k| y[k] * ARC_SCALE[k]);
+            let ev = self.eval(&x, true, None).ok()?;
+            let mut g = self.residual(&ev.q, target);
+            let j = self.scaled_jacobian(&ev.dq?);
+            let mut jj = [[0.0; N]; NX];
+            for i in 0..NX {
+                g[i] -= y[NX] * d[i];
+                for k in 0..NX {
+                    jj[i][k] = j[i][k] * ARC_SCALE[k];
+                }
+                jj[i][NX] = -d[i];
+            }
+            Some((g, jj))
+        };
+        // The unit tangent: [jj; prev] t = e_N, oriented along prev.
+        let tangent = |jj: &[[f64; N]; NX], prev: &[f64; N]| -> Option<[f64; N]> {
+            let mut a = [[0.0; N]; N];
+            a[..NX].copy_from_slice(jj);
+            a[NX] = *prev;
+            let mut b = [0.0; N];
+            b[NX] = 1.0;
+            let t = solve_dense(a, b)?;
+            let n = t.iter().map(|v| v * v).sum::<f64>().sqrt();
+            (n > 0.0 && n.is_finite()).then(|| t.map(|v| v / n))
+        };
+        let mut y: [f64; N] =
+            core::array::from_fn(|k| if k < NX { x0[k] / ARC_SCALE[k] } else { lam0 });
+        let (_, jj) = eval(&y)?;
+        let mut seed = [0.0; N];
+        seed[NX] = if lam0 > 0.0 { -1.0 } else { 1.0 };
+        let mut t = tangent(&jj, &seed)?;
+        let (mut h, mut arc) = (RAY_STEP, 0.0);
+        let max_steps = if lam0 == 0.0 {
+            RAY_MAX_STEPS
+        } else {
+            4 * RAY_MAX_STEPS
+        };
+        for _ in 0..max_steps {
+            if arc >= max_arc || h < RAY_MIN_STEP || budget.exhausted() {
+                return None;
+            }
+            let yp: [f64; N] = core::array::from_fn(|k| y[k] + h * t[k]);
+            let mut yc = yp;
+            let mut accepted = None;
+            for it in 0..RAY_CORRECTOR_ITERATIONS {
+                budget.iterations += 1;
+                let Some((g, jj)) = eval(&yc) else { break };
+                if inf_norm(&g) <= RAY_TOL {
+                    accepted = Some((jj, it));
+                    break;
+                }
+                let mut a = [[0.0; N]; N];
+                let mut b = [0.0; N];
+                a[..NX].copy_from_slice(&jj);
+                for i in 0..NX {
+                    b[i] = -g[i];
+                }
+                a[NX] = t;
+                b[NX] = -(0..N).map(|k| (yc[k] - yp[k]) * t[k]).sum::<f64>();
+                let Some(dy) = solve_dense(a, b) else { break };
+                for k in 0..N {
+                    yc[k] += dy[k];
+                }
+            }
+            let Some((jj, it)) = accepted else {
+                h *= 0.5;
+                continue;
+            };
+            let tn = tangent(&jj, &t)?;
+            if y[NX] * yc[NX] < 0.0 || (yc[NX] == 0.0 && y[NX] != 0.0) {
+                let w = y[NX] / (y[NX] - yc[NX]);
+                return Some(core::array::from_fn(|k| {
+                    (y[k] + w * (yc[k] - y[k])) * ARC_SCALE[k]
+                }));
+            }
+            y = yc;
+            t = tn;
+            arc += h;
+            if it <= 2 {
+                h = (h * 1.5).min(RAY_MAX_STEP);
+            }
+        }
+        None
+    }
+
     /// Newton with line search from `x0` towards `target`, to residual `tol`.
     fn newton(
         &self,
@@ -1344,6 +1618,7 @@ impl Shooter {
                     start: ev.start,
                     jacobian: jac,
                     folds: None,
+                    conjugate: None,
                     verification: None,
                 }
             };
@@ -1411,6 +1686,7 @@ impl Shooter {
         let _ = target;
         if self.options.folds {
             e.folds = self.count_folds(&e.unknowns());
+            e.conjugate = self.conjugate_points(&e.unknowns());
         }
         if self.options.verify {
             let v = self.verify(&e);
@@ -1683,13 +1959,97 @@ impl Lu {
     }
 }
 
-/// Determinant by elimination with partial pivoting.
+/// Solves the dense system a x = b by Gaussian elimination with partial pivoting (the
+/// bordered (NX + 1)-systems of the branch rays); `None` if singular.
 #[allow(clippy::needless_range_loop)]
+fn solve_dense<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
+    for k in 0..N {
+        let p = (k..N).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))?;
+        if a[p][k] == 0.0 || a[p][k].is_nan() {
+            return None;
+        }
+        a.swap(k, p);
+        b.swap(k, p);
+        for i in k + 1..N {
+            let f = a[i][k] / a[k][k];
+            for j in k..N {
+                a[i][j] -= f * a[k][j];
+            }
+            b[i] -= f * b[k];
+        }
+    }
+    let mut x = [0.0; N];
+    for i in (0..N).rev() {
+        let mut s = b[i];
+        for j in i + 1..N {
+            s -= a[i][j] * x[j];
+        }
+        x[i] = s / a[i][i];
+        if !x[i].is_finite() {
+            return None;
+        }
+    }
+    Some(x)
+}
+
+/// The left singular vectors of the `M` smallest singular values of `j` (unit vectors u
+/// with j j^T u = sigma^2 u), by subspace inverse iteration with (j j^T)^-1 (two LU
+/// solves per vector and sweep, Gram-Schmidt; deterministic starting vectors), smallest
+/// first; `None` if `j` is singular. An 8 x 8 problem: a linear-algebra crate would bring
+/// more build than it saves.
+fn smallest_left_singular<const M: usize>(j: &[[f64; NX]; NX]) -> Option<[[f64; NX]; M]> {
+    let lu = Lu::new(j)?;
+    let jt: [[f64; NX]; NX] = core::array::from_fn(|r| core::array::from_fn(|c| j[c][r]));
+    let lut = Lu::new(&jt)?;
+    // Starting vectors: rows of a Hadamard-like sign pattern (independent for M <= 8).
+    let mut u: [[f64; NX]; M] = core::array::from_fn(|i| {
+        core::array::from_fn(
+            |k| if (k >> (i % 3)) & 1 == 0 { 1.0 } else { -1.0 } + 0.1 * (i * k) as f64,
+        )
+    });
+    let dot = |a: &[f64; NX], b: &[f64; NX]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    for _ in 0..30 {
+        let prev = u;
+        for (i, v) in prev.iter().enumerate() {
+            // (j j^T)^-1 v = j^-T (j^-1 v)
+            u[i] = lut.solve(&lu.solve(v));
+        }
+        for i in 0..M {
+            for p in 0..i {
+                let c = dot(&u[i], &u[p]);
+                let up = u[p];
+                for (a, b) in u[i].iter_mut().zip(&up) {
+                    *a -= c * b;
+                }
+            }
+            let n = dot(&u[i], &u[i]).sqrt();
+            if !(n > 0.0 && n.is_finite()) {
+                return None;
+            }
+            for a in &mut u[i] {
+                *a /= n;
+            }
+        }
+    }
+    Some(u)
+}
+
+/// Determinant by elimination with partial pivoting.
 fn det(m: &[[f64; NX]; NX]) -> f64 {
+    det_n(m)
+}
+
+/// A 6 x 6 determinant (the players' reply fields, [`jacobi`]).
+fn det6(m: &[[f64; 6]; 6]) -> f64 {
+    det_n(m)
+}
+
+#[allow(clippy::needless_range_loop)]
+fn det_n<const N: usize>(m: &[[f64; N]; N]) -> f64 {
     let mut a = *m;
     let mut d = 1.0;
-    for k in 0..NX {
-        let p = (k..NX)
+    for k in 0..N {
+        let p = (k..N)
             .max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))
             .unwrap_or(k);
         if a[p][k] == 0.0 {
@@ -1700,9 +2060,9 @@ fn det(m: &[[f64; NX]; NX]) -> f64 {
             d = -d;
         }
         d *= a[k][k];
-        for i in k + 1..NX {
+        for i in k + 1..N {
             let f = a[i][k] / a[k][k];
-            for j in k + 1..NX {
+            for j in k + 1..N {
                 a[i][j] -= f * a[k][j];
             }
         }
@@ -1724,13 +2084,17 @@ fn same_extremal(a: &Extremal, b: &Extremal) -> bool {
 }
 
 /// How the saddle point is chosen among extremals through one start, as printed in reports.
-pub const SADDLE_RULE: &str = "Jacobi condition: the saddle point is an extremal whose \
-    shooting Jacobian det d(start)/d(S, t) keeps its sign from t_f back to the start (no fold \
-    of the field of extremals, no conjugate point, passed); an extremal that has passed a fold \
-    is not even locally a saddle point. Among several fold-free extremals the first found is \
-    taken (the search order puts the one continued from near-capture starts along the \
-    pseudo-optimal flight, where the extremal is unique, first), which the necessary \
-    conditions alone do not decide.";
+pub const SADDLE_RULE: &str = "Jacobi condition of the game: the saddle point is an \
+    extremal whose field of extremals has no fold between capture and the start (the \
+    determinant of the shooting Jacobian d(start)/d(S, t) keeps its sign), so that the \
+    candidate Value is smooth along it, the local sufficient condition of Isaacs' verification; \
+    an extremal past a fold is not embedded in a regular field (neighbouring extremals cross it \
+    and other extremals pass through the same start) and is not taken. Among several fold-free \
+    extremals the first found is taken (continuation from near-capture states along the \
+    pseudo-optimal flight comes first), which these local conditions do not decide. Reported \
+    beside: each player's conjugate points as a reply to the other's open-loop play (a player \
+    with one can do better against an opponent who keeps to the open-loop controls; this does \
+    not bear on feedback play, where the opponent answers).";
 
 /// The index of the saddle point among `found` by [`SADDLE_RULE`]: the first verified
 /// extremal without a fold, else `None`.

@@ -151,6 +151,12 @@ pub struct CaseResult {
     pub result: Result<Extremal, SolveError>,
     /// Converged to residual <= 1e-8 with T within 1e-6 s of the drawn one.
     pub right: bool,
+    /// The drawn extremal (S1..S7 within 1e-6, T within 1e-6 s, residual <= 1e-8) is the
+    /// solve's answer or one of the extremals [`Shooter::solve_all`] lists (run only when
+    /// the answer is not the drawn one).
+    pub listed: bool,
+    /// How many extremals [`Shooter::solve_all`] listed, when it ran.
+    pub all_count: Option<usize>,
     /// Folds of the drawn extremal (sign changes of the shooting Jacobian's determinant).
     pub drawn_folds: Option<usize>,
     /// Wall-clock time of the solve, s.
@@ -172,9 +178,27 @@ pub fn solve_case(shooter: &Shooter, case: &Case) -> CaseResult {
     let seconds = t0.elapsed().as_secs_f64();
     let right = matches!(&result, Ok(e) if e.residual <= 1e-8
         && (e.duration - case.duration).abs() <= 1e-6);
+    let is_drawn = |e: &Extremal| {
+        let y = e.unknowns();
+        e.residual <= 1e-8
+            && (0..super::NX).all(|k| {
+                let d = y[k] - x[k];
+                let d = if k == 3 || k == 6 { super::wrap(d) } else { d };
+                d.abs() <= 1e-6
+            })
+    };
+    let (listed, all_count) = match &result {
+        Ok(e) if is_drawn(e) => (true, None),
+        _ => match shooter.solve_all(&case.start) {
+            Ok(all) => (all.iter().any(is_drawn), Some(all.len())),
+            Err(_) => (false, Some(0)),
+        },
+    };
     CaseResult {
         result,
         right,
+        listed,
+        all_count,
         drawn_folds,
         seconds,
     }
