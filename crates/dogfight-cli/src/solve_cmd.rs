@@ -63,6 +63,8 @@ pub fn extremal_json(e: &Extremal) -> Value {
         "iterations": e.iterations,
         "method": e.method,
         "folds": e.folds,
+        "conjugate_points": e.conjugate,
+        "open_loop_saddle": e.conjugate.map(|c| c.none()),
         "verification": e.verification,
         "controls": {
             "pursuer": lift_json(&e.controls[0]),
@@ -168,10 +170,14 @@ pub fn run(a: SolveArgs) -> Result<()> {
                     );
                     for (i, x) in found.iter().enumerate() {
                         println!(
-                            "  #{i}: T = {:.9} s, folds {}, S = {:?}",
+                            "  #{i}: T = {:.9} s, folds {}, conjugate points (pursuer, evader) \
+                             {}, S = {:?} ({:?})",
                             x.duration,
                             x.folds.map_or("-".into(), |f| f.to_string()),
-                            x.terminal.to_array()
+                            x.conjugate
+                                .map_or("-".into(), |c| format!("({}, {})", c.pursuer, c.evader)),
+                            x.terminal.to_array(),
+                            x.method
                         );
                     }
                     println!("  rule: {SADDLE_RULE}");
@@ -289,9 +295,9 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
     // Runs 1-4.
     writeln!(
         rep,
-        "| run | S1..S7 solved from the 10 s start | T, s | folds | optimal vs optimal | pseudo P vs optimal E | optimal P vs pseudo E | pursuer loses | evader loses |"
+        "| run | S1..S7 solved from the 10 s start | T, s | folds | conjugate points P, E | extremals (--all) | thesis extremal | optimal vs optimal | pseudo P vs optimal E | optimal P vs pseudo E | pursuer loses | evader loses |"
     )?;
-    writeln!(rep, "|---|---|---|---|---|---|---|---|---|")?;
+    writeln!(rep, "|---|---|---|---|---|---|---|---|---|---|---|---|")?;
     let bopts = BackwardOptions {
         record: Record::Ends,
         ..BackwardOptions::default()
@@ -307,6 +313,7 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         .collect::<Result<_>>()?;
     let run_rows = par_map(&starts, |st| {
         let e = shooter.solve(st);
+        let all = shooter.solve_all(st).unwrap_or_default();
         let horizon = e.as_ref().map_or(20.0, |e| e.duration + 5.0);
         let plays = [
             [Law::Optimal, Law::Optimal],
@@ -317,12 +324,52 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         (
             e,
             plays.map(|p| p.capture_time),
-            plays.iter().map(|p| p.fallbacks).sum::<usize>(),
+            plays.map(|p| p.fallbacks),
+            all,
         )
     });
     let mut runs_json = Vec::new();
-    let run_fallbacks: usize = run_rows.iter().map(|r| r.2).sum();
-    for (i, (e, plays, _)) in run_rows.iter().enumerate() {
+    let run_fallbacks: [usize; 3] =
+        core::array::from_fn(|k| run_rows.iter().map(|r| r.2[k]).sum());
+    let mut listings = String::new();
+    for (i, (e, plays, _, all)) in run_rows.iter().enumerate() {
+        // Is the thesis extremal (S of the run, T = 10 s) the answer, or listed by --all?
+        let is_thesis = |x: &Extremal| {
+            let s = x.terminal.to_array();
+            (0..7).all(|k| (s[k] - THESIS_RUNS[i][k]).abs() <= 1e-6)
+                && (x.duration - 10.0).abs() <= 1e-6
+        };
+        let thesis = if e.as_ref().is_ok_and(is_thesis) {
+            "the answer"
+        } else if all.iter().any(is_thesis) {
+            "listed by --all"
+        } else {
+            "not found"
+        };
+        let conj = e
+            .as_ref()
+            .ok()
+            .and_then(|e| e.conjugate)
+            .map_or("-".into(), |c| format!("{}, {}", c.pursuer, c.evader));
+        write!(listings, "- Run {}: ", i + 1)?;
+        for (k, x) in all.iter().enumerate() {
+            write!(
+                listings,
+                "{}T = {:.6} s ({} fold{}, conjugate points {}{})",
+                if k > 0 { "; " } else { "" },
+                x.duration,
+                x.folds.map_or("-".into(), |f| f.to_string()),
+                if x.folds == Some(1) { "" } else { "s" },
+                x.conjugate
+                    .map_or("-".into(), |c| format!("{}, {}", c.pursuer, c.evader)),
+                if is_thesis(x) {
+                    ", the thesis extremal"
+                } else {
+                    ""
+                },
+            )?;
+        }
+        writeln!(listings)?;
         let loss_p = plays[1].zip(plays[0]).map(|(a, b)| a - b);
         let loss_e = plays[0].zip(plays[2]).map(|(a, b)| a - b);
         let (s_txt, t_txt, folds) = match e {
@@ -340,8 +387,9 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         };
         writeln!(
             rep,
-            "| {} | {s_txt} | {t_txt} | {folds} | {} | {} | {} | {} | {} |",
+            "| {} | {s_txt} | {t_txt} | {folds} | {conj} | {} | {thesis} | {} | {} | {} | {} | {} |",
             i + 1,
+            all.len(),
             fmt_t(plays[0]),
             fmt_t(plays[1]),
             fmt_t(plays[2]),
@@ -354,6 +402,8 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
             "optimal_vs_optimal": plays[0],
             "pseudo_vs_optimal": plays[1],
             "optimal_vs_pseudo": plays[2],
+            "extremals": all.iter().map(extremal_json).collect::<Vec<_>>(),
+            "thesis_extremal": thesis,
         }));
     }
     writeln!(
@@ -361,16 +411,28 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         "\nUpdates every 0.01 s. \"Pursuer loses\" is the capture time with the pursuer on the \
          Ch. VII pseudo-optimal law against the optimal evader minus the optimal-vs-optimal \
          time; \"evader loses\" is the optimal-vs-optimal time minus the time with the evader \
-         on the pseudo law. Runs 1, 2 and 4 recover the thesis's S1..S7 and T = 10 s. Run 3's \
-         10 s extremal has passed a fold of the field of extremals (the determinant of the \
-         shooting Jacobian changes sign near 9.7 s before capture), so it is not a saddle point: \
-         the solver returns the fold-free extremal through the same start instead (T = 10.012 \
-         s); the thesis's extremal is also an exact solution and is recovered from a start near \
-         it (tests/shoot.rs). A negative loss contradicts the saddle property of the extremal \
-         played: in Run 3 the pseudo-law pursuer captures the optimal evader sooner than the \
-         optimal pursuer does, so even the fold-free extremal through Run 3's start is at best a \
-         local saddle point; the Value there is lower. Updates at which an optimal player found \
-         no solution and fell back to the pseudo law: {run_fallbacks}."
+         on the pseudo law. \"Conjugate points P, E\": each player's, as a reply to the \
+         other's open-loop play (solve/shoot/jacobi.rs). Updates at which an optimal player \
+         found no solution and fell back to the pseudo law: {} in optimal vs optimal, {} in \
+         pseudo vs optimal (an evader that escapes has no capturing extremal), {} in optimal vs \
+         pseudo.\n\nEvery extremal \
+         `dogfight solve --all` finds through the 10 s starts (folds of the field of extremals, \
+         conjugate points of the pursuer and the evader):\n\n{listings}\nRuns 1, 2 and 4: the \
+         cold solve recovers the thesis's S1..S7 and T = 10 s. Run 3's 10 s extremal has passed \
+         a fold of the field (the determinant of the shooting Jacobian changes sign about 9.7 s \
+         before capture): it is an exact solution, and `--all` finds it by branch switching at \
+         the fold from the fold-free extremal through the same start (T = 10.012 s), which the \
+         cold solve returns as the saddle point by the rule above. The two meet at a fold \
+         close to this start, so small deviations move the state to where neither exists: a \
+         negative loss there (the pseudo-law pursuer capturing the optimal evader sooner than \
+         the optimal pursuer does) shows that the fold-free extremal is at best a local saddle \
+         point. The evader's conjugate point about 7.5 s before capture on Runs 1-3 means that \
+         against a pursuer who keeps to its open-loop controls the evader could delay capture \
+         (confirmed by perturbing its bank angle, tests/shoot.rs); in feedback play the \
+         pursuer answers, and the extremal stays the candidate saddle point.",
+        run_fallbacks[0],
+        run_fallbacks[1],
+        run_fallbacks[2],
     )?;
     // Randomised starts.
     let range = StartRange::default();
@@ -390,6 +452,20 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         .filter(|(_, c)| c.drawn_folds != Some(0))
         .map(|(case, _)| case.duration)
         .fold(f64::INFINITY, f64::min);
+    let listed = results.iter().filter(|c| c.listed).count();
+    let listed_folded = results
+        .iter()
+        .filter(|c| c.listed && c.drawn_folds != Some(0))
+        .count();
+    let mut unlisted: std::collections::BTreeMap<String, usize> = Default::default();
+    for c in results.iter().filter(|c| !c.listed) {
+        let key = match (&c.result, c.all_count) {
+            (Ok(_), Some(k)) => format!("other extremals only ({k} listed)"),
+            (Ok(_), None) => "other extremal".to_string(),
+            (Err(e), _) => e.reason().to_string(),
+        };
+        *unlisted.entry(key).or_default() += 1;
+    }
     let mut reasons: std::collections::BTreeMap<String, [usize; 2]> = Default::default();
     for c in &results {
         if c.right {
@@ -420,14 +496,28 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
     )?;
     writeln!(
         rep,
+        "- the drawn extremal (S1..S7 and T within 1e-6) is the answer of `solve` or among those \
+         `solve --all` lists: **{listed} of {n} ({:.1} %)**;",
+        100.0 * listed as f64 / n.max(1) as f64
+    )?;
+    writeln!(
+        rep,
         "- of the {} drawn extremals without a fold (the determinant of the shooting Jacobian \
-         keeps its sign along the path): {right_regular} ({:.1} %); the other {} have passed a \
-         fold (the shortest of them {shortest_folded:.2} s long), are not saddle points, and \
-         from their starts the solver either finds a different, fold-free extremal or fails;",
+         keeps its sign along the path), the cold solve's answer: {right_regular} ({:.1} %); \
+         the other {} have passed a fold (the shortest of them {shortest_folded:.2} s long), \
+         are not taken as saddle points, and from their starts the cold solve returns another \
+         extremal or none; `--all` lists the drawn one for {listed_folded} of them;",
         regular.len(),
         100.0 * right_regular as f64 / regular.len().max(1) as f64,
         n - regular.len()
     )?;
+    writeln!(
+        rep,
+        "- drawn extremal not found, by what was found instead:"
+    )?;
+    for (k, c) in &unlisted {
+        writeln!(rep, "  - {k}: {c}")?;
+    }
     writeln!(
         rep,
         "- not solved with the drawn T, by reason (drawn extremal fold-free / past a fold):"
@@ -509,6 +599,9 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
             "right": right,
             "fold_free": regular.len(),
             "right_fold_free": right_regular,
+            "listed": listed,
+            "listed_past_a_fold": listed_folded,
+            "not_listed": unlisted,
             "failures": reasons,
             "median_solve_seconds": secs[secs.len() / 2],
             "plays": chosen.iter().zip(&plays).map(|((c, t), p)| json!({

@@ -44,6 +44,62 @@ fn solve_json_recovers_run4() {
 }
 
 #[test]
+fn solve_all_lists_run3s_thesis_extremal_past_its_fold() {
+    // Run 3's 10 s extremal has passed a fold: the cold solve answers with the fold-free
+    // extremal through the same start; --all lists the thesis one as well (S and T within
+    // 1e-6), with its fold, and names the fold-free one as the saddle point.
+    let dir = tempfile::tempdir().unwrap();
+    let init = dir.path().join("run3.json");
+    let o = dogfight(&["backward", "--scenario", "examples/run3.toml", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    std::fs::write(&init, &o.stdout).unwrap();
+    let o = dogfight(&[
+        "solve",
+        "--initial",
+        init.to_str().unwrap(),
+        "--json",
+        "--all",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let list = v["extremals"].as_array().unwrap();
+    assert!(list.len() >= 2, "{list:?}");
+    let unknowns = |e: &serde_json::Value| -> Vec<f64> {
+        let mut x: Vec<f64> = e["terminal"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        x.push(e["duration"].as_f64().unwrap());
+        x
+    };
+    let want = [1200.0, 0.1, 0.1, 0.1, 1100.0, -0.1, -0.1, 10.0];
+    let thesis: Vec<&serde_json::Value> = list
+        .iter()
+        .filter(|e| {
+            unknowns(e)
+                .iter()
+                .zip(&want)
+                .all(|(a, b)| (a - b).abs() <= 1e-6)
+        })
+        .collect();
+    assert_eq!(thesis.len(), 1, "{list:?}");
+    let t = thesis[0];
+    assert_eq!(t["folds"], 1);
+    assert_eq!(t["method"], "branch");
+    assert_eq!(t["verification"]["passed"], true);
+    assert!(t["residual"].as_f64().unwrap() <= 1e-8);
+    assert!(t["conjugate_points"]["pursuer"].is_u64());
+    // The saddle point: fold-free, and the answer printed at the top level.
+    let k = v["saddle"].as_u64().unwrap() as usize;
+    assert_eq!(list[k]["folds"], 0);
+    assert_eq!(unknowns(&list[k]), unknowns(&v));
+    assert!((v["duration"].as_f64().unwrap() - 10.0).abs() > 1e-3);
+    assert!(v["saddle_rule"].as_str().unwrap().contains("fold"));
+}
+
+#[test]
 fn solve_says_why_there_is_no_solution() {
     let dir = tempfile::tempdir().unwrap();
     let write = |name: &str, p: [f64; 4], e: [f64; 4]| {
