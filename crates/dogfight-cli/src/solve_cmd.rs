@@ -329,8 +329,7 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
         )
     });
     let mut runs_json = Vec::new();
-    let run_fallbacks: [usize; 3] =
-        core::array::from_fn(|k| run_rows.iter().map(|r| r.2[k]).sum());
+    let run_fallbacks: [usize; 3] = core::array::from_fn(|k| run_rows.iter().map(|r| r.2[k]).sum());
     let mut listings = String::new();
     for (i, (e, plays, _, all)) in run_rows.iter().enumerate() {
         // Is the thesis extremal (S of the run, T = 10 s) the answer, or listed by --all?
@@ -430,9 +429,7 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
          against a pursuer who keeps to its open-loop controls the evader could delay capture \
          (confirmed by perturbing its bank angle, tests/shoot.rs); in feedback play the \
          pursuer answers, and the extremal stays the candidate saddle point.",
-        run_fallbacks[0],
-        run_fallbacks[1],
-        run_fallbacks[2],
+        run_fallbacks[0], run_fallbacks[1], run_fallbacks[2],
     )?;
     // Randomised starts.
     let range = StartRange::default();
