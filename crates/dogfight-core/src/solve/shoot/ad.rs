@@ -1,5 +1,5 @@
 //! The standard model's minimax right-hand side over dual numbers: the same formulas as the
-//! fused f64 path [`Standard::minimax_rates`] (Eqs 3-14..3-19, 4-24..4-50, the optimal lift
+//! fused f64 path [`Model::minimax_rates`](crate::model::Model::minimax_rates) (Eqs 3-14..3-19, 4-24..4-50, the optimal lift
 //! as the vector w = C_L (cos mu, sin mu), and the limit of the controls at t_f,
 //! Eqs 4-98..4-101), so that its derivative parts are the exact Jacobian of that right-hand
 //! side applied to the seeds. Tested against the f64 path (values) and finite differences
@@ -10,7 +10,7 @@ use crate::model::Standard;
 use crate::Player;
 
 /// One player's `(dx/dt, dlambda/dt)` at `(x, lambda)` over dual numbers, with the branch
-/// of the lift law fixed where `branch` is `Some` (as [`Standard::minimax_rates`]).
+/// of the lift law fixed where `branch` is `Some` (as [`Model::minimax_rates`](crate::model::Model::minimax_rates)).
 #[inline]
 pub fn standard_rates<const K: usize>(
     m: &Standard,

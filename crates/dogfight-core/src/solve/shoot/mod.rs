@@ -47,7 +47,7 @@
 //! determinant of d(start)/d(S, t) changes sign along them, and several extremals run
 //! through one start. [`Shooter::solve_all`] lists them: besides the stages of the cold
 //! solve it switches branches at the folds, from every extremal found, by pseudo-arclength
-//! continuation along rays of the target ([`Shooter::branches`]; this is how it finds Run
+//! continuation along rays of the target (`Shooter::branches`; this is how it finds Run
 //! 3's 10 s thesis extremal from the fold-free one through the same start). Each extremal
 //! carries its fold count ([`Shooter::count_folds`]), the players' conjugate points as
 //! replies to open-loop play ([`jacobi`]), and [`saddle_index`] picks the saddle point by
