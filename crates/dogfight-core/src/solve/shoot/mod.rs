@@ -1194,12 +1194,7 @@ impl Shooter {
             // The Newton homotopy f(x) = lambda f(g) from each guess g (lambda from 1 to 0),
             // followed by pseudo-arclength continuation, so that it passes the folds where
             // the natural-parameter continuation in the target stops.
-            let mut arcs = Budget {
-                iterations: 0,
-                max_iterations: BRANCH_ITERATIONS,
-                start: budget.start,
-                max_time: budget.max_time,
-            };
+            let mut arcs = budget.allowance(BRANCH_ITERATIONS);
             let mut starts: Vec<[f64; NX]> = guesses.clone();
             starts.extend(guesses.iter().map(|g| {
                 let mut g = *g;
@@ -1244,12 +1239,7 @@ impl Shooter {
             // Branch switching: from every extremal found (new ones included), follow the
             // rays of the target that lead to the nearest folds ([`Shooter::branches`]),
             // with an iteration allowance of their own.
-            let mut rays = Budget {
-                iterations: 0,
-                max_iterations: BRANCH_ITERATIONS,
-                start: budget.start,
-                max_time: budget.max_time,
-            };
+            let mut rays = budget.allowance(BRANCH_ITERATIONS);
             let mut k = 0;
             while k < found.len() && !rays.exhausted() {
                 let from = found[k].clone();
@@ -1851,6 +1841,16 @@ impl Budget {
         }
     }
 
+    /// A fresh allowance of `iterations` under the same wall-clock bound.
+    fn allowance(&self, iterations: usize) -> Self {
+        Budget {
+            iterations: 0,
+            max_iterations: iterations,
+            start: self.start,
+            max_time: self.max_time,
+        }
+    }
+
     fn out_of_time(&self) -> bool {
         self.start.elapsed() > self.max_time
     }
@@ -1903,54 +1903,67 @@ impl Failure {
     }
 }
 
-/// LU factors of an 8 x 8 matrix with partial pivoting.
-struct Lu {
-    a: [[f64; NX]; NX],
-    perm: [usize; NX],
+/// LU factors of an N x N matrix (the 8 x 8 shooting Jacobians by default, the bordered
+/// 9 x 9 systems of the branch rays) with scaled partial pivoting.
+struct Lu<const N: usize = NX> {
+    a: [[f64; N]; N],
+    perm: [usize; N],
+    /// The sign of the permutation.
+    sign: f64,
 }
 
-impl Lu {
+impl<const N: usize> Lu<N> {
     /// `None` when a pivot is below 1e-13 of its row's scale (numerically singular).
+    fn new(m: &[[f64; N]; N]) -> Option<Self> {
+        Self::with_tolerance(m, 1e-13)
+    }
+
+    /// `None` when a pivot is below `tol` of its row's scale, or zero.
     #[allow(clippy::needless_range_loop)]
-    fn new(m: &[[f64; NX]; NX]) -> Option<Lu> {
+    fn with_tolerance(m: &[[f64; N]; N], tol: f64) -> Option<Self> {
         let mut a = *m;
-        let scale: [f64; NX] =
+        let scale: [f64; N] =
             core::array::from_fn(|i| a[i].iter().fold(0.0f64, |s, v| s.max(v.abs())));
         if scale.iter().any(|&s| !(s > 0.0 && s.is_finite())) {
             return None;
         }
-        let mut perm: [usize; NX] = core::array::from_fn(|i| i);
-        for k in 0..NX {
-            let p = (k..NX)
+        let mut perm: [usize; N] = core::array::from_fn(|i| i);
+        let mut sign = 1.0;
+        for k in 0..N {
+            let p = (k..N)
                 .max_by(|&i, &j| {
                     (a[i][k].abs() / scale[perm[i]]).total_cmp(&(a[j][k].abs() / scale[perm[j]]))
                 })
                 .unwrap_or(k);
-            if a[p][k].abs() / scale[perm[p]] < 1e-13 {
+            let pivot = a[p][k].abs() / scale[perm[p]];
+            if pivot < tol || pivot == 0.0 || pivot.is_nan() {
                 return None;
             }
-            a.swap(k, p);
-            perm.swap(k, p);
-            for i in k + 1..NX {
+            if p != k {
+                a.swap(k, p);
+                perm.swap(k, p);
+                sign = -sign;
+            }
+            for i in k + 1..N {
                 let f = a[i][k] / a[k][k];
                 a[i][k] = f;
-                for j in k + 1..NX {
+                for j in k + 1..N {
                     a[i][j] -= f * a[k][j];
                 }
             }
         }
-        Some(Lu { a, perm })
+        Some(Lu { a, perm, sign })
     }
 
-    fn solve(&self, b: &[f64; NX]) -> [f64; NX] {
-        let mut x: [f64; NX] = core::array::from_fn(|i| b[self.perm[i]]);
-        for i in 0..NX {
+    fn solve(&self, b: &[f64; N]) -> [f64; N] {
+        let mut x: [f64; N] = core::array::from_fn(|i| b[self.perm[i]]);
+        for i in 0..N {
             for j in 0..i {
                 x[i] -= self.a[i][j] * x[j];
             }
         }
-        for i in (0..NX).rev() {
-            for j in i + 1..NX {
+        for i in (0..N).rev() {
+            for j in i + 1..N {
                 x[i] -= self.a[i][j] * x[j];
             }
             x[i] /= self.a[i][i];
@@ -1959,37 +1972,11 @@ impl Lu {
     }
 }
 
-/// Solves the dense system a x = b by Gaussian elimination with partial pivoting (the
-/// bordered (NX + 1)-systems of the branch rays); `None` if singular.
-#[allow(clippy::needless_range_loop)]
-fn solve_dense<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
-    for k in 0..N {
-        let p = (k..N).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))?;
-        if a[p][k] == 0.0 || a[p][k].is_nan() {
-            return None;
-        }
-        a.swap(k, p);
-        b.swap(k, p);
-        for i in k + 1..N {
-            let f = a[i][k] / a[k][k];
-            for j in k..N {
-                a[i][j] -= f * a[k][j];
-            }
-            b[i] -= f * b[k];
-        }
-    }
-    let mut x = [0.0; N];
-    for i in (0..N).rev() {
-        let mut s = b[i];
-        for j in i + 1..N {
-            s -= a[i][j] * x[j];
-        }
-        x[i] = s / a[i][i];
-        if !x[i].is_finite() {
-            return None;
-        }
-    }
-    Some(x)
+/// Solves a x = b (the bordered (NX + 1)-systems of the branch rays); `None` if a pivot is
+/// zero or the solution is not finite.
+fn solve_dense<const N: usize>(a: [[f64; N]; N], b: [f64; N]) -> Option<[f64; N]> {
+    let x = Lu::with_tolerance(&a, 0.0)?.solve(&b);
+    x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
 /// The left singular vectors of the `M` smallest singular values of `j` (unit vectors u
@@ -2034,7 +2021,7 @@ fn smallest_left_singular<const M: usize>(j: &[[f64; NX]; NX]) -> Option<[[f64; 
     Some(u)
 }
 
-/// Determinant by elimination with partial pivoting.
+/// Determinant of an 8 x 8 matrix (by its LU factors; 0 if a pivot is zero).
 fn det(m: &[[f64; NX]; NX]) -> f64 {
     det_n(m)
 }
@@ -2044,30 +2031,8 @@ fn det6(m: &[[f64; 6]; 6]) -> f64 {
     det_n(m)
 }
 
-#[allow(clippy::needless_range_loop)]
 fn det_n<const N: usize>(m: &[[f64; N]; N]) -> f64 {
-    let mut a = *m;
-    let mut d = 1.0;
-    for k in 0..N {
-        let p = (k..N)
-            .max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))
-            .unwrap_or(k);
-        if a[p][k] == 0.0 {
-            return 0.0;
-        }
-        if p != k {
-            a.swap(k, p);
-            d = -d;
-        }
-        d *= a[k][k];
-        for i in k + 1..N {
-            let f = a[i][k] / a[k][k];
-            for j in k + 1..N {
-                a[i][j] -= f * a[k][j];
-            }
-        }
-    }
-    d
+    Lu::with_tolerance(m, 0.0).map_or(0.0, |lu| (0..N).fold(lu.sign, |d, k| d * lu.a[k][k]))
 }
 
 /// Whether two extremals are the same (S within 1e-6, T within 1e-6 s).
@@ -2110,4 +2075,65 @@ pub fn shifted(e: &Extremal, dt: f64) -> [f64; NX] {
     let mut x = e.unknowns();
     x[7] -= dt;
     x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Householder reflection I - 2 v v^T / (v^T v).
+    fn reflection<const N: usize>(v: [f64; N]) -> [[f64; N]; N] {
+        let n2: f64 = v.iter().map(|x| x * x).sum();
+        core::array::from_fn(|i| {
+            core::array::from_fn(|j| f64::from(u8::from(i == j)) - 2.0 * v[i] * v[j] / n2)
+        })
+    }
+
+    fn mul<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N]) -> [[f64; N]; N] {
+        core::array::from_fn(|i| core::array::from_fn(|j| (0..N).map(|k| a[i][k] * b[k][j]).sum()))
+    }
+
+    #[test]
+    fn lu_solves_and_determinants_are_exact_on_constructed_matrices() {
+        // J = Q1 diag(sigma) Q2 with reflections: |det J| = prod sigma, sign -1 * -1 = +1.
+        let sigma = [5.0, 4.0, 3.0, 2.0, 1.5, 1.0, 0.1, 0.01];
+        let q1 = reflection([1.0, -2.0, 0.5, 3.0, -1.0, 0.25, 2.0, -0.5]);
+        let q2 = reflection([0.3, 1.0, -1.0, 0.2, 2.0, -0.7, 0.1, 1.5]);
+        let d: [[f64; NX]; NX] =
+            core::array::from_fn(|i| core::array::from_fn(|j| if i == j { sigma[i] } else { 0.0 }));
+        let j = mul(&mul(&q1, &d), &q2);
+        let want: f64 = sigma.iter().product();
+        assert!(
+            (det(&j) - want).abs() <= 1e-12 * want,
+            "{} vs {want}",
+            det(&j)
+        );
+        // A row swap flips the sign; a zero row gives 0.
+        let mut s = j;
+        s.swap(0, 5);
+        assert!((det(&s) + want).abs() <= 1e-12 * want);
+        let mut z = j;
+        z[3] = [0.0; NX];
+        assert_eq!(det(&z), 0.0);
+        assert!(Lu::new(&z).is_none());
+        // Solve: J x = J x0 recovers x0.
+        let x0 = [1.0, -1.0, 2.0, 0.5, -3.0, 0.25, 4.0, -2.0];
+        let b: [f64; NX] = core::array::from_fn(|i| (0..NX).map(|k| j[i][k] * x0[k]).sum());
+        let x = solve_dense(j, b).unwrap();
+        let lu = Lu::new(&j).unwrap().solve(&b);
+        for k in 0..NX {
+            assert!((x[k] - x0[k]).abs() <= 1e-11, "{k}: {} vs {}", x[k], x0[k]);
+            assert!((lu[k] - x0[k]).abs() <= 1e-11);
+        }
+        // The two smallest left singular vectors are Q1's columns 7 and 6 (up to sign).
+        let u = smallest_left_singular::<2>(&j).unwrap();
+        for (m, col) in [(0, 7), (1, 6)] {
+            let c: f64 = (0..NX).map(|i| u[m][i] * q1[i][col]).sum();
+            assert!(
+                (c.abs() - 1.0).abs() <= 1e-10,
+                "vector {m}: |u . q| = {}",
+                c.abs()
+            );
+        }
+    }
 }
