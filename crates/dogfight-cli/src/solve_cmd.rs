@@ -425,7 +425,7 @@ pub fn report_section(dir: &std::path::Path) -> Result<String> {
          close to this start, so small deviations move the state to where neither exists: a \
          negative loss there (the pseudo-law pursuer capturing the optimal evader sooner than \
          the optimal pursuer does) shows that the fold-free extremal is at best a local saddle \
-         point. The evader's conjugate point about 7.5 s before capture on Runs 1-3 means that \
+         point. The evader's conjugate point 7.3-8.0 s before capture on Runs 1-3 means that \
          against a pursuer who keeps to its open-loop controls the evader could delay capture \
          (confirmed by perturbing its bank angle, tests/shoot.rs); in feedback play the \
          pursuer answers, and the extremal stays the candidate saddle point.",
