@@ -30,10 +30,8 @@
 //! field of extremals (the candidate Value is smooth along the path).
 
 use super::dual::Dual;
-use super::{det6, Sys, Var};
+use super::{augmented, det, rates, sign_changes, terminal_values, Var};
 use super::{Shooter, NX};
-use crate::ode::OdeSystem;
-use crate::solve::backward::Augmented;
 use crate::Player;
 
 /// Both players' conjugate-point counts along an extremal.
@@ -64,15 +62,8 @@ impl Shooter {
         // The extremal's own terminal state (pursuer at the origin, heading 0, Eqs
         // 4-82..4-93 with transversality) and the players' rates there (controls from the
         // t_f limit, as in the backward solve).
-        let term = self.terminal_dual(s).ok()?;
-        let y: Augmented<6> =
-            core::array::from_fn(|r| core::array::from_fn(|j| term[r / 2][6 * (r % 2) + j].re));
-        let mut rate: Augmented<6> = [[0.0; 6]; 4];
-        let mut sys = Sys {
-            m,
-            branch: [None, None],
-        };
-        sys.rhs(0.0, &y, &mut rate);
+        let y = terminal_values(&self.terminal_dual(s).ok()?);
+        let rate = rates(m, [None, None], &y);
         if rate.iter().flatten().any(|v| !v.is_finite()) {
             return None;
         }
@@ -163,15 +154,7 @@ impl Shooter {
     /// docs), or `None` if its path cannot be integrated.
     pub fn conjugate_points(&self, x: &[f64; NX]) -> Option<Conjugate> {
         let profile = self.reply_profile(x)?;
-        let count = |i: usize| {
-            let signs: Vec<bool> = profile
-                .iter()
-                .map(|(_, d)| d[i])
-                .filter(|d| *d != 0.0 && d.is_finite())
-                .map(|d| d > 0.0)
-                .collect();
-            signs.windows(2).filter(|w| w[0] != w[1]).count()
-        };
+        let count = |i: usize| sign_changes(profile.iter().map(|(_, d)| d[i]));
         Some(Conjugate {
             pursuer: count(0),
             evader: count(1),
@@ -190,7 +173,7 @@ impl Shooter {
                         *v /= r;
                     }
                 }
-                det6(&a)
+                det(&a)
             });
             out.push((tau, d));
         })?;
@@ -220,16 +203,7 @@ impl Shooter {
         }
         let m = &self.model;
         let mut hook = |t: f64, y: &Var, branch: &[Option<bool>; 2]| {
-            let mut base: Augmented<6> = [[0.0; 6]; 4];
-            for i in 0..2 {
-                for j in 0..6 {
-                    base[2 * i][j] = y[8 * i][j];
-                    base[2 * i + 1][j] = y[8 * i][j + 6];
-                }
-            }
-            let mut rate: Augmented<6> = [[0.0; 6]; 4];
-            let mut sys = Sys { m, branch: *branch };
-            sys.rhs(0.0, &base, &mut rate);
+            let rate = rates(m, *branch, &augmented(y));
             let jac: [[[f64; 6]; 6]; 2] = core::array::from_fn(|i| {
                 let mut a = [[0.0; 6]; 6];
                 for (r, row) in a.iter_mut().enumerate() {

@@ -389,6 +389,25 @@ trait Layout: OdeState {
     fn xl(&self, i: usize) -> ([f64; 6], [f64; 6]);
 }
 
+/// `[x_P, lambda_P, x_E, lambda_E]` of a path state (its values, not its derivatives).
+fn augmented<S: Layout>(y: &S) -> Augmented<6> {
+    let (p, e) = (y.xl(0), y.xl(1));
+    [p.0, p.1, e.0, e.1]
+}
+
+/// The forward-time rates of both players' states and costates at `y` with the lift
+/// branches held (the backward system's right-hand side).
+fn rates(m: &Standard, branch: [Option<bool>; 2], y: &Augmented<6>) -> Augmented<6> {
+    let mut dy: Augmented<6> = [[0.0; 6]; 4];
+    Sys { m, branch }.rhs(0.0, y, &mut dy);
+    dy
+}
+
+/// The values of a terminal state over dual numbers ([`Shooter::terminal_dual`]).
+fn terminal_values(term: &[[Dual<7>; 12]; 2]) -> Augmented<6> {
+    core::array::from_fn(|r| core::array::from_fn(|j| term[r / 2][6 * (r % 2) + j].re))
+}
+
 impl Layout for Augmented<6> {
     #[inline]
     fn xl(&self, i: usize) -> ([f64; 6], [f64; 6]) {
@@ -615,16 +634,12 @@ impl Shooter {
             return Err(Infeasible::Terminal);
         }
         let term = self.terminal_dual(&s)?;
-        let m = &self.model;
         if !jac {
-            let mut y0: Augmented<6> = [[0.0; 6]; 4];
-            for i in 0..2 {
-                for j in 0..6 {
-                    y0[2 * i][j] = term[i][j].re;
-                    y0[2 * i + 1][j] = term[i][j + 6].re;
-                }
-            }
-            let (y, _) = self.run(y0, duration, &mut |_, _: &Augmented<6>, _| {})?;
+            let (y, _) = self.run(
+                terminal_values(&term),
+                duration,
+                &mut |_, _: &Augmented<6>, _| {},
+            )?;
             return Ok(Eval {
                 q: invariants(&y[0], &y[2]),
                 dq: None,
@@ -647,17 +662,10 @@ impl Shooter {
         };
         let (y, branch) = self.run(y0, duration, cb)?;
         let (q, dq) = self.invariants_jacobian(&y, &branch);
-        let mut start: Augmented<6> = [[0.0; 6]; 4];
-        for i in 0..2 {
-            let (a, b) = y.xl(i);
-            start[2 * i] = a;
-            start[2 * i + 1] = b;
-        }
-        let _ = m;
         Ok(Eval {
             q,
             dq: Some(dq),
-            start,
+            start: augmented(&y),
         })
     }
 
@@ -668,18 +676,7 @@ impl Shooter {
         y: &Var,
         branch: &[Option<bool>; 2],
     ) -> ([f64; NX], [[f64; NX]; NX]) {
-        let mut sys = Sys {
-            m: &self.model,
-            branch: *branch,
-        };
-        let mut base: Augmented<6> = [[0.0; 6]; 4];
-        for i in 0..2 {
-            let (a, b) = y.xl(i);
-            base[2 * i] = a;
-            base[2 * i + 1] = b;
-        }
-        let mut rate: Augmented<6> = [[0.0; 6]; 4];
-        sys.rhs(0.0, &base, &mut rate);
+        let rate = rates(&self.model, *branch, &augmented(y));
         let xd = |i: usize| -> [Dual<NX>; 6] {
             core::array::from_fn(|j| {
                 let mut eps = [0.0; NX];
@@ -1699,12 +1696,7 @@ impl Shooter {
     /// Sign changes of det d(invariants)/d(S, t) along the path of `x` (t from 0 to T).
     pub fn count_folds(&self, x: &[f64; NX]) -> Option<usize> {
         let p = self.det_profile(x)?;
-        let signs: Vec<bool> = p
-            .iter()
-            .filter(|(_, d)| *d != 0.0 && d.is_finite())
-            .map(|(_, d)| *d > 0.0)
-            .collect();
-        Some(signs.windows(2).filter(|w| w[0] != w[1]).count())
+        Some(sign_changes(p.iter().map(|(_, d)| *d)))
     }
 
     /// det d(residual)/d(S, t) at every accepted step of the path of `x`, as (t, det).
@@ -1802,6 +1794,15 @@ impl Shooter {
 fn switch_value<S: Layout>(m: &Standard, who: Player, y: &S) -> f64 {
     let (x, l) = y.xl(who.index());
     m.control_switch(who, &x, &l).unwrap_or(1.0)
+}
+
+/// Sign changes along a sequence of determinants, zeros and non-finite values skipped.
+fn sign_changes(d: impl Iterator<Item = f64>) -> usize {
+    let signs: Vec<bool> = d
+        .filter(|d| *d != 0.0 && d.is_finite())
+        .map(|d| d > 0.0)
+        .collect();
+    signs.windows(2).filter(|w| w[0] != w[1]).count()
 }
 
 /// Keeps S4 and S7 in (-pi, pi].
@@ -2021,23 +2022,19 @@ fn smallest_left_singular<const M: usize>(j: &[[f64; NX]; NX]) -> Option<[[f64; 
     Some(u)
 }
 
-/// Determinant of an 8 x 8 matrix (by its LU factors; 0 if a pivot is zero).
-fn det(m: &[[f64; NX]; NX]) -> f64 {
-    det_n(m)
-}
-
-/// A 6 x 6 determinant (the players' reply fields, [`jacobi`]).
-fn det6(m: &[[f64; 6]; 6]) -> f64 {
-    det_n(m)
-}
-
-fn det_n<const N: usize>(m: &[[f64; N]; N]) -> f64 {
+/// Determinant of a square matrix by its LU factors (0 if a pivot is zero): the shooting
+/// Jacobians (8 x 8) and the players' reply fields (6 x 6, [`jacobi`]).
+fn det<const N: usize>(m: &[[f64; N]; N]) -> f64 {
     Lu::with_tolerance(m, 0.0).map_or(0.0, |lu| (0..N).fold(lu.sign, |d, k| d * lu.a[k][k]))
 }
 
 /// Whether two extremals are the same (S within 1e-6, T within 1e-6 s).
 fn same_extremal(a: &Extremal, b: &Extremal) -> bool {
-    let (x, y) = (a.unknowns(), b.unknowns());
+    same_unknowns(&a.unknowns(), &b.unknowns())
+}
+
+/// Whether two (S1..S7, T) agree within 1e-6 (S4, S7 modulo 2 pi).
+pub(crate) fn same_unknowns(x: &[f64; NX], y: &[f64; NX]) -> bool {
     (0..NX).all(|k| {
         let d = if k == 3 || k == 6 {
             wrap(x[k] - y[k])

@@ -178,15 +178,7 @@ pub fn solve_case(shooter: &Shooter, case: &Case) -> CaseResult {
     let seconds = t0.elapsed().as_secs_f64();
     let right = matches!(&result, Ok(e) if e.residual <= 1e-8
         && (e.duration - case.duration).abs() <= 1e-6);
-    let is_drawn = |e: &Extremal| {
-        let y = e.unknowns();
-        e.residual <= 1e-8
-            && (0..super::NX).all(|k| {
-                let d = y[k] - x[k];
-                let d = if k == 3 || k == 6 { super::wrap(d) } else { d };
-                d.abs() <= 1e-6
-            })
-    };
+    let is_drawn = |e: &Extremal| e.residual <= 1e-8 && super::same_unknowns(&e.unknowns(), &x);
     let (listed, all_count) = match &result {
         Ok(e) if is_drawn(e) => (true, None),
         _ => match shooter.solve_all(&case.start) {
