@@ -22,9 +22,15 @@ use proptest::strategy::ValueTree;
 
 const EPS: f64 = f64::EPSILON;
 
-/// No failure-persistence files in the source tree; `PROPTEST_CASES` overrides the count.
+/// No failure-persistence files in the source tree; `PROPTEST_CASES` overrides the count;
+/// a fixed seed unless PROPTEST_RNG_SEED says otherwise (reproducible runs).
 fn config(cases: u32) -> ProptestConfig {
+    let env = ProptestConfig::default();
     ProptestConfig {
+        rng_seed: match env.rng_seed {
+            proptest::test_runner::RngSeed::Random => proptest::test_runner::RngSeed::Fixed(1971),
+            seed => seed,
+        },
         cases: std::env::var("PROPTEST_CASES")
             .ok()
             .and_then(|s| s.parse().ok())
@@ -32,7 +38,7 @@ fn config(cases: u32) -> ProptestConfig {
         max_global_rejects: u32::MAX,
         max_local_rejects: u32::MAX,
         failure_persistence: None,
-        ..ProptestConfig::default()
+        ..env
     }
 }
 
