@@ -4,8 +4,55 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{finite, positive, Error};
-use crate::model::{dot3, Flight};
-use crate::Player;
+use crate::geom::{dot, rotate_z, sub};
+use crate::model::Flight;
+
+/// The two players. The pursuer minimises the payoff (time to capture), the evader maximises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Player {
+    /// P, who minimises H.
+    Pursuer,
+    /// E, who maximises H.
+    Evader,
+}
+
+impl Player {
+    /// Both players, pursuer first.
+    pub const BOTH: [Player; 2] = [Player::Pursuer, Player::Evader];
+
+    /// 0 for the pursuer, 1 for the evader.
+    #[inline]
+    pub fn index(self) -> usize {
+        match self {
+            Player::Pursuer => 0,
+            Player::Evader => 1,
+        }
+    }
+
+    /// +1 for the pursuer (who minimises H), -1 for the evader (who maximises it).
+    #[inline]
+    pub fn sign(self) -> f64 {
+        match self {
+            Player::Pursuer => 1.0,
+            Player::Evader => -1.0,
+        }
+    }
+
+    /// "pursuer" or "evader".
+    pub fn name(self) -> &'static str {
+        match self {
+            Player::Pursuer => "pursuer",
+            Player::Evader => "evader",
+        }
+    }
+}
+
+impl core::fmt::Display for Player {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 /// The seven terminal parameters of Fig. 2 (Eqs 4-82..4-93). The frame has its origin at the
 /// pursuer's terminal position, z up, and the x axis turned so that the pursuer's terminal
@@ -135,12 +182,12 @@ impl TerminalState {
     /// |r_E - r_P|.
     pub fn range(&self) -> f64 {
         let r = self.relative_position();
-        dot3(&r, &r).sqrt()
+        dot(&r, &r).sqrt()
     }
 
     /// dr/dt = (r . v) / |r| (Eq. 6-75); independent of the controls (Ch. IV).
     pub fn range_rate(&self) -> f64 {
-        dot3(&self.relative_position(), &self.relative_velocity()) / self.range()
+        dot(&self.relative_position(), &self.relative_velocity()) / self.range()
     }
 
     /// Checks that the state lies on the capture sphere |r| = R to 1e-9 relative (Eq. 2-13).
@@ -175,7 +222,7 @@ impl TerminalState {
     pub fn position_costates(&self) -> Result<[[f64; 3]; 2], Error> {
         self.check_usable()?;
         let r = self.relative_position();
-        let two_nu = -1.0 / dot3(&r, &self.relative_velocity());
+        let two_nu = -1.0 / dot(&r, &self.relative_velocity());
         let lp = [-two_nu * r[0], -two_nu * r[1], -two_nu * r[2]];
         Ok([lp, [-lp[0], -lp[1], -lp[2]]])
     }
@@ -197,18 +244,6 @@ impl TerminalState {
             evader: f(&self.evader),
         }
     }
-}
-
-/// a - b.
-#[inline]
-pub(crate) fn sub(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-/// Rotation of `p` by `angle` about the z axis.
-pub fn rotate_z(p: &[f64; 3], angle: f64) -> [f64; 3] {
-    let (s, c) = angle.sin_cos();
-    [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
 }
 
 /// The four terminal states of the thesis's Runs 1-4 (Appendix C), as `[S1, .., S7]`.

@@ -90,6 +90,8 @@
 use core::fmt;
 use core::ops::Deref;
 
+use crate::geom::dot;
+
 /// Coefficients `[c0, c1, c2, c3, c4]` of c0 + c1 x + c2 x^2 + c3 x^3 + c4 x^4 (ascending).
 pub type Quartic = [f64; 5];
 
@@ -925,11 +927,6 @@ fn cut_at_zero(lo: f64, hi: f64, pos_lo: bool, q0: f64, lb: f64) -> (f64, f64) {
 
 // ------------------------------------------------------------------------------------------
 // The vectogram quartic.
-
-#[inline]
-fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
 
 /// Coefficients (ascending) of the time-to-go quartic of the spherical vectogram model,
 /// Eq. (6-95):

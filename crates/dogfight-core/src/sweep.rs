@@ -6,12 +6,10 @@
 //! rows bit for bit however it is split across threads, shards or resumed runs. Files,
 //! threads and progress live at the edge (`dogfight-io`, the CLI).
 
-use rand_chacha::rand_core::{RngCore, SeedableRng};
-use rand_chacha::ChaCha8Rng;
-
 use crate::error::Error;
 use crate::game::{TerminalParams, TerminalState};
 use crate::model::{Flight, Model};
+use crate::rng::{self, Rng, Salt};
 use crate::solve::backward::{self, BackwardOptions, BackwardProblem, Invariants, Record};
 use crate::Player;
 
@@ -81,7 +79,7 @@ impl TerminalRanges {
                 ));
             }
         }
-        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        let mut rng = rng::stream(0, 0);
         for _ in 0..TRIAL_DRAWS {
             if usable(&self.draw(&mut rng), capture_radius).is_some() {
                 return Ok(());
@@ -96,10 +94,10 @@ impl TerminalRanges {
         ))
     }
 
-    fn draw(&self, rng: &mut ChaCha8Rng) -> TerminalParams {
+    fn draw(&self, rng: &mut Rng) -> TerminalParams {
         let mut s = [0.0; 7];
         for (i, v) in s.iter_mut().enumerate() {
-            *v = self.lo[i] + (self.hi[i] - self.lo[i]) * unit(rng.next_u64());
+            *v = rng::uniform(rng, self.lo[i], self.hi[i]);
         }
         TerminalParams::new(s)
     }
@@ -112,12 +110,6 @@ impl TerminalRanges {
             self.lo[i] + (self.hi[i] - self.lo[i]) * k as f64 / (n - 1) as f64
         }
     }
-}
-
-/// A uniform number in [0, 1) from 53 random bits (fixed here, so rows never depend on a
-/// distribution crate's version).
-fn unit(x: u64) -> f64 {
-    (x >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
 /// The terminal state when it is a regular point of the usable part.
@@ -191,8 +183,7 @@ impl Design {
                 }
             }
             Design::Random { seed, .. } => {
-                let mut rng = ChaCha8Rng::seed_from_u64(*seed);
-                rng.set_stream(i);
+                let mut rng = rng::stream(*seed, i);
                 for _ in 0..MAX_ATTEMPTS {
                     let t = ranges.draw(&mut rng);
                     if usable(&t, capture_radius).is_some() {
@@ -208,9 +199,7 @@ impl Design {
 /// A seeded uniform number in [lo, hi] for row `i`, from a stream apart from the terminal
 /// draws (used for random durations).
 pub fn uniform_for_row(seed: u64, i: u64, lo: f64, hi: f64) -> f64 {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9_7f4a_7c15);
-    rng.set_stream(i);
-    lo + (hi - lo) * unit(rng.next_u64())
+    rng::uniform(&mut Salt::DURATION.stream(seed, i), lo, hi)
 }
 
 /// What a sweep keeps of one backward trajectory.

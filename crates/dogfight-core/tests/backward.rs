@@ -219,7 +219,7 @@ fn symmetry_checks<const N: usize, M: Model<N>>(make: impl Fn(&TerminalState) ->
             for who in Player::BOTH {
                 let fa = p.model().flight(who, a.state(who));
                 let fb = pr.model().flight(who, b.state(who));
-                let pos = dogfight_core::game::rotate_z(&fa.pos, angle);
+                let pos = dogfight_core::geom::rotate_z(&fa.pos, angle);
                 let expect = Flight {
                     pos: [pos[0] + shift[0], pos[1] + shift[1], pos[2] + shift[2]],
                     chi: fa.chi + angle,

@@ -268,7 +268,7 @@ fn rotated_and_translated_starts_give_the_same_extremal() {
     let base = shooter.solve(&start).unwrap();
     let (ang, shift) = (2.1_f64, [1.0e4, -3.0e3, 2.5e3]);
     let moved = start.map(|x| {
-        let p = dogfight_core::game::rotate_z(&[x[0], x[1], x[2]], ang);
+        let p = dogfight_core::geom::rotate_z(&[x[0], x[1], x[2]], ang);
         [
             p[0] + shift[0],
             p[1] + shift[1],

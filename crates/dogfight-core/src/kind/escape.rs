@@ -108,8 +108,8 @@ impl EscapeLaw {
             }
         };
         let z = [r[0] + v[0] * tau, r[1] + v[1] * tau, r[2] + v[2] * tau];
-        let scale = (super::dot(r, r) + super::dot(v, v) * tau * tau).sqrt();
-        let nz = super::dot(&z, &z).sqrt();
+        let scale = (crate::geom::dot(r, r) + crate::geom::dot(v, v) * tau * tau).sqrt();
+        let nz = crate::geom::dot(&z, &z).sqrt();
         if nz > 1e-12 * scale && nz.is_finite() {
             [z[0] / nz, z[1] / nz, z[2] / nz]
         } else {
@@ -132,7 +132,7 @@ pub(crate) fn perpendicular(a: &[f64; 3]) -> [f64; 3] {
         a[2] * k[0] - a[0] * k[2],
         a[0] * k[1] - a[1] * k[0],
     ];
-    let n = super::dot(&c, &c).sqrt();
+    let n = crate::geom::dot(&c, &c).sqrt();
     if n > 0.0 {
         [c[0] / n, c[1] / n, c[2] / n]
     } else {

@@ -48,6 +48,7 @@ pub mod level_set;
 pub mod play;
 
 use crate::error::{finite, positive, Error};
+use crate::geom::dot;
 use crate::quartic::{real_roots, Quartic, Roots};
 
 pub use barrier::{double_root_state, DoubleRoot};
@@ -163,11 +164,6 @@ impl Reduced {
         crate::error::non_negative("v_t", self.v_t)?;
         Ok(())
     }
-}
-
-#[inline]
-pub(crate) fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Which side of the game of kind a start is on, by the number of valid positive roots of

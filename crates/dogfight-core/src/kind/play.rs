@@ -9,7 +9,8 @@
 //! over the whole play reported. (The project's [`crate::solve::engage`] stops an
 //! engagement as escaped by the very root criterion under test; this does not.)
 
-use super::{dot, reduce, KindParams, Reduced};
+use super::{reduce, KindParams, Reduced};
+use crate::geom::{dot, unit_or};
 use crate::model::{Direction, Vectogram};
 use crate::quartic::real_roots;
 use crate::strategy::{pure_pursuit::PurePursuitForce, vectogram::VectogramLaw};
@@ -158,15 +159,6 @@ fn rel(y: &[[f64; 6]; 2]) -> ([f64; 3], [f64; 3]) {
 fn los(y: &[[f64; 6]; 2], _who: Player) -> [f64; 3] {
     let (r, _) = rel(y);
     unit_or(&r, &[1.0, 0.0, 0.0])
-}
-
-fn unit_or(a: &[f64; 3], fallback: &[f64; 3]) -> [f64; 3] {
-    let n = dot(a, a).sqrt();
-    if n > 0.0 && n.is_finite() {
-        [a[0] / n, a[1] / n, a[2] / n]
-    } else {
-        *fallback
-    }
 }
 
 /// A fixed force direction (an adversary outside the project's list).

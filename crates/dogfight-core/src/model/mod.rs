@@ -16,6 +16,7 @@ pub use standard::Standard;
 pub use vectogram::Vectogram;
 pub use zero_g::ZeroG;
 
+use crate::geom::{dot, flight_frame, sub, velocity};
 use crate::Player;
 
 /// Position and velocity of one aircraft in the flat-earth inertial frame (ft, ft/s).
@@ -66,14 +67,6 @@ impl Flight {
             chi: vy.atan2(vx),
         }
     }
-}
-
-/// Velocity vector of speed `v` at flight-path angle `gamma` and heading `chi`.
-#[inline]
-pub fn velocity(v: f64, gamma: f64, chi: f64) -> [f64; 3] {
-    let (sg, cg) = gamma.sin_cos();
-    let (sc, cc) = chi.sin_cos();
-    [v * cg * cc, v * cg * sc, v * sg]
 }
 
 /// A player's control, in a form common to all models (for output and strategies).
@@ -249,12 +242,6 @@ pub trait Model<const N: usize>: Clone + Send + Sync {
     }
 }
 
-/// Dot product.
-#[inline]
-pub(crate) fn dot3(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
 /// Turns a unit lift direction `d` = (component in the vertical plane, component to the
 /// side) and a magnitude `c >= 0` into a signed C_L and a bank angle mu in [-pi/2, pi/2]
 /// (the thesis's convention, Eqs 4-17, 4-18: inverted lift is negative C_L).
@@ -350,21 +337,6 @@ impl core::str::FromStr for ModelKind {
     }
 }
 
-/// The flight-path frame of a velocity direction (gamma, chi): the unit velocity V^, the
-/// lift direction at zero bank n_up = (-sin g cos c, -sin g sin c, cos g), and the side
-/// direction n_side = (-sin c, cos c, 0). A lift C_L at bank mu points along
-/// cos mu n_up + sin mu n_side (Eqs 3-18, 3-19; the components of Eq. 7-3).
-#[inline]
-pub fn flight_frame(gamma: f64, chi: f64) -> [[f64; 3]; 3] {
-    let (sg, cg) = gamma.sin_cos();
-    let (sc, cc) = chi.sin_cos();
-    [
-        [cg * cc, cg * sc, sg],
-        [-sg * cc, -sg * sc, cg],
-        [-sc, cc, 0.0],
-    ]
-}
-
 /// The lift that points along the part of `dir` normal to the velocity, with |C_L| = `c`
 /// (C_L signed and mu in [-pi/2, pi/2] by the thesis's convention). Also returns the
 /// length of that normal part (|dir x V^| for a unit `dir`). Where it vanishes the bank is
@@ -372,8 +344,8 @@ pub fn flight_frame(gamma: f64, chi: f64) -> [[f64; 3]; 3] {
 #[inline]
 pub fn lift_along(gamma: f64, chi: f64, dir: &[f64; 3], c: f64) -> (Lift, f64) {
     let [_, up, side] = flight_frame(gamma, chi);
-    let a = dot3(dir, &up);
-    let b = dot3(dir, &side);
+    let a = dot(dir, &up);
+    let b = dot(dir, &side);
     let n = a.hypot(b);
     if n == 0.0 {
         return (Lift { cl: c, mu: 0.0 }, 0.0);
@@ -414,8 +386,5 @@ pub fn relative<M: Model<N>, const N: usize>(
 ) -> ([f64; 3], [f64; 3]) {
     let p = model.kinematics(Player::Pursuer, xp);
     let e = model.kinematics(Player::Evader, xe);
-    (
-        crate::game::sub(&e.pos, &p.pos),
-        crate::game::sub(&e.vel, &p.vel),
-    )
+    (sub(&e.pos, &p.pos), sub(&e.vel, &p.vel))
 }

@@ -3,7 +3,8 @@
 //! `[x, y, z, V, gamma, chi]`; controls C_L (signed, |C_L| <= C_Lmax) and bank mu in
 //! [-pi/2, pi/2].
 
-use super::{check_flight, lift_from_direction, velocity, Flight, Kinematics, Lift, Model};
+use super::{check_flight, lift_from_direction, Flight, Kinematics, Lift, Model};
+use crate::geom::velocity;
 use crate::params::{Aircraft, GameParams};
 use crate::Player;
 

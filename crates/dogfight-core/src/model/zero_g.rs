@@ -3,7 +3,8 @@
 //! linear in C_L, so the lift is bang-bang on its switching function (Eqs 5-22..5-25) with a
 //! possible singular arc C_L = 0 (Eq. 5-50).
 
-use super::{check_flight, lift_from_direction, velocity, Flight, Kinematics, Lift, Model};
+use super::{check_flight, lift_from_direction, Flight, Kinematics, Lift, Model};
+use crate::geom::velocity;
 use crate::params::Aircraft;
 use crate::Player;
 

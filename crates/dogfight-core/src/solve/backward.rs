@@ -15,8 +15,9 @@
 use serde::Serialize;
 
 use crate::error::{positive, Error};
-use crate::game::{sub, TerminalState};
-use crate::model::{dot3, Control, Model};
+use crate::game::TerminalState;
+use crate::geom::{dot, sub};
+use crate::model::{Control, Model};
 use crate::ode::{self, EventFn, OdeError, OdeSystem, StepView, StopReason};
 pub use crate::solve::limits::Limits;
 use crate::solve::limits::{domain_margins, LIMIT_FIELDS};
@@ -419,7 +420,7 @@ fn capture_margin<const N: usize>(y: &Augmented<N>, r2: f64) -> f64 {
     let p = [y[0][0], y[0][1], y[0][2]];
     let e = [y[2][0], y[2][1], y[2][2]];
     let d = sub(&e, &p);
-    dot3(&d, &d) / r2 - 1.0
+    dot(&d, &d) / r2 - 1.0
 }
 
 /// Integrates the problem backward from t_f.

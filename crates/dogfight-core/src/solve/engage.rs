@@ -23,7 +23,8 @@
 use serde::Serialize;
 
 use crate::error::{positive, Error};
-use crate::model::{dot3, Control, Flight, Model};
+use crate::geom::dot;
+use crate::model::{Control, Flight, Model};
 use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
 use crate::quartic::time_to_go;
 use crate::solve::limits::{domain_margins, Limits};
@@ -220,7 +221,7 @@ fn relative<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>) -> ([f64; 3], [f64;
 
 fn range<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>) -> f64 {
     let (r, _) = relative(m, y);
-    dot3(&r, &r).sqrt()
+    dot(&r, &r).sqrt()
 }
 
 fn observe<'a, M: Model<N>, const N: usize>(
@@ -284,7 +285,7 @@ impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, M> {
         match self {
             Watch::Capture { model, r2 } => {
                 let (r, _) = relative(*model, y);
-                dot3(&r, &r) / *r2 - 1.0
+                dot(&r, &r) / *r2 - 1.0
             }
             Watch::Domain {
                 model,
@@ -387,7 +388,7 @@ pub fn simulate<M: Model<N>, const N: usize>(
         let mut on_step = |s: &mut StepView<'_, Pair<N>, Flyer<'_, '_, M, N>>| {
             let rv = |_t: f64, y: &Pair<N>| {
                 let (r, v) = relative(m, y);
-                dot3(&r, &v)
+                dot(&r, &v)
             };
             let (ga, gb) = (rv(s.t_prev(), s.y_prev()), rv(s.t(), s.y()));
             if ga < 0.0 && gb >= 0.0 {
@@ -460,7 +461,7 @@ pub fn simulate<M: Model<N>, const N: usize>(
 /// The escape rule of the module docs.
 fn escaped<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>, big_r: f64, time_left: f64) -> bool {
     let (r, v) = relative(m, y);
-    if dot3(&r, &v) <= 0.0 {
+    if dot(&r, &v) <= 0.0 {
         return false;
     }
     let d = m.max_force(Player::Pursuer, &y[0]) - m.max_force(Player::Evader, &y[1]);

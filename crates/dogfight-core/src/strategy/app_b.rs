@@ -9,7 +9,8 @@
 //! to C_Lmax, and C_Lmax otherwise.
 
 use super::{Decision, Observation, Strategy};
-use crate::model::{dot3, flight_frame, lift_from_direction, Lift, Standard};
+use crate::geom::{dot, flight_frame};
+use crate::model::{lift_from_direction, Lift, Standard};
 
 /// `app-b`.
 #[derive(Debug, Clone, Copy, Default)]
@@ -22,7 +23,7 @@ impl Strategy<Standard, 6> for RangeAcceleration {
 
     fn decide(&mut self, obs: &Observation<'_, Standard, 6>) -> Decision<Lift> {
         let (r, _) = obs.relative();
-        let n = dot3(&r, &r).sqrt();
+        let n = dot(&r, &r).sqrt();
         let a = &obs.model.aircraft[obs.me.index()];
         let x = obs.own;
         if n == 0.0 {
@@ -33,8 +34,8 @@ impl Strategy<Standard, 6> for RangeAcceleration {
         }
         let los = [r[0] / n, r[1] / n, r[2] / n];
         let [vhat, up, side] = flight_frame(x[4], x[5]);
-        let p = dot3(&los, &vhat);
-        let (u, s) = (dot3(&los, &up), dot3(&los, &side));
+        let p = dot(&los, &vhat);
+        let (u, s) = (dot(&los, &up), dot(&los, &side));
         let rho = u.hypot(s);
         if rho == 0.0 {
             // Flying straight along the line of sight: no lift helps.

@@ -3,8 +3,8 @@
 //! r^ = (r_E - r_P)/|r_E - r_P| with the largest lift: C_L = C_Lmax (0 when already flying
 //! along r^), or, in the vectogram model, l = m = r^.
 
-use super::vectogram::unit;
 use super::{Decision, Observation, Strategy};
+use crate::geom::unit;
 use crate::model::{lift_along, Direction, Lift, LiftModel, Vectogram};
 
 /// `pure-pursuit` for the lift models (standard, zero-g).

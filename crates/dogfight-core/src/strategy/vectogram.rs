@@ -1,6 +1,7 @@
 //! The closed-loop optimal law of the spherical vectogram model (Eqs 6-95..6-98).
 
 use super::{Decision, Diagnostics, Observation, Strategy};
+use crate::geom::unit;
 use crate::model::{Direction, Vectogram};
 use crate::quartic::{time_to_go, TimeToGo};
 
@@ -20,12 +21,6 @@ pub fn vectogram_direction(
         unit(&q)
     });
     (dir, ttg)
-}
-
-/// `a / |a|`, or `None` for a zero or non-finite vector.
-pub(crate) fn unit(a: &[f64; 3]) -> Option<[f64; 3]> {
-    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-    (n > 0.0 && n.is_finite()).then(|| [a[0] / n, a[1] / n, a[2] / n])
 }
 
 /// The direction the vectogram-based laws use, with the documented fallback: where (6-95)

@@ -67,6 +67,7 @@ use serde::Serialize;
 
 use crate::error::Error;
 use crate::game::TerminalParams;
+use crate::geom::unit;
 use crate::model::{Lift, Model, Standard};
 use crate::ode::{self, OdeError, OdeState, OdeSystem, StopReason};
 use crate::quartic::time_to_go;
@@ -319,13 +320,7 @@ fn invariants_dual<const K: usize>(
 /// Wraps an angle into (-pi, pi].
 #[inline]
 pub fn wrap(a: f64) -> f64 {
-    let tau = core::f64::consts::TAU;
-    let w = a - tau * (a / tau).round();
-    if w <= -core::f64::consts::PI {
-        w + tau
-    } else {
-        w
-    }
+    crate::geom::wrap_angle(a)
 }
 
 /// The given start as the target of the shooting.
@@ -964,7 +959,7 @@ impl Shooter {
         let [xp, xe] = *y;
         let d = [xe[0] - xp[0], xe[1] - xp[1], xe[2] - xp[2]];
         let l = unit(&d)?;
-        let lr = crate::game::rotate_z(&l, -xp[5]);
+        let lr = crate::geom::rotate_z(&l, -xp[5]);
         Some([
             xp[3],
             xp[4],
@@ -999,8 +994,8 @@ impl Shooter {
         let [xp, xe] = target.states;
         let kp = m.kinematics(Player::Pursuer, &xp);
         let ke = m.kinematics(Player::Evader, &xe);
-        let r = crate::game::sub(&ke.pos, &kp.pos);
-        let v = crate::game::sub(&ke.vel, &kp.vel);
+        let r = crate::geom::sub(&ke.pos, &kp.pos);
+        let v = crate::geom::sub(&ke.vel, &kp.vel);
         let fp = m.max_force(Player::Pursuer, &xp);
         let fe = m.max_force(Player::Evader, &xe);
         let ttg = time_to_go(r, v, self.capture_radius, fp - fe).value;
@@ -1050,7 +1045,7 @@ impl Shooter {
         if let Some(tau) = ttg {
             taus.extend([tau, 1.5 * tau]);
         } else {
-            let closing = -crate::model::dot3(&r, &v) / target.range();
+            let closing = -crate::geom::dot(&r, &v) / target.range();
             if closing > 1.0 {
                 taus.push(((target.range() - self.capture_radius) / closing).clamp(0.5, 30.0));
             }
@@ -1072,7 +1067,7 @@ impl Shooter {
                     continue;
                 };
                 let chi_p = dp[1].atan2(dp[0]);
-                let lr = crate::game::rotate_z(&l, -chi_p);
+                let lr = crate::geom::rotate_z(&l, -chi_p);
                 out.push([
                     xp[3],
                     dp[2].asin(),
@@ -1809,11 +1804,6 @@ fn sign_changes(d: impl Iterator<Item = f64>) -> usize {
 fn normalise(x: &mut [f64; NX]) {
     x[3] = wrap(x[3]);
     x[6] = wrap(x[6]);
-}
-
-fn unit(a: &[f64; 3]) -> Option<[f64; 3]> {
-    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-    (n > 0.0 && n.is_finite()).then(|| [a[0] / n, a[1] / n, a[2] / n])
 }
 
 fn inf_norm(f: &[f64; NX]) -> f64 {
