@@ -36,7 +36,7 @@ impl Salt {
     /// Random durations of a sweep (apart from its terminal draws).
     pub const DURATION: Salt = Salt(0x9e37_79b9_7f4a_7c15);
     /// Test and benchmark inputs.
-    pub const TEST: Salt = Salt(0x5eed_0f_d06f_1647);
+    pub const TEST: Salt = Salt(0x5eed_0fd0_6f16_4700);
 
     /// The generator of item `index` for this use of `seed`.
     pub fn stream(self, seed: u64, index: u64) -> Rng {
