@@ -71,8 +71,9 @@ impl EventFn<[f64; 24]> for Falling {
     }
 }
 
+/// Checks the counting allocator itself (so that the zero below means something).
 #[test]
-fn counter_works() {
+fn counting_allocator_sees_a_vec_allocation() {
     let (n, v) = count_allocs(|| vec![1u8; 10]);
     assert_eq!(n, 1, "the counting allocator must see this Vec");
     drop(v);

@@ -2,7 +2,8 @@
 //!
 //! The detection rules are documented on [`integrate`].
 
-use super::dop853::{Dop853, OdeError, Options, Stats};
+use super::dop853::Dop853;
+use super::options::{OdeError, Options, Stats};
 use super::{OdeState, OdeSystem};
 
 /// Direction of a zero crossing, always with respect to **increasing time `t`**, whatever

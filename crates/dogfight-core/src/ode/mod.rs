@@ -2,13 +2,16 @@
 //! working in both time directions. Generic over a fixed-size state type so that the step loop
 //! never allocates.
 //!
-//! INTERFACE CONTRACT (implemented in `dop853.rs` and `events.rs`):
-//! see the module docs of those files.
+//! * [`Dop853`] (`dop853/`): the stepper, its tableau and its dense output;
+//! * [`integrate`] with [`EventFn`]s (`events.rs`): event location and a driver;
+//! * [`Options`], [`OdeError`], [`Stats`] (`options.rs`): shared by both.
 
 mod dop853;
 mod events;
+mod options;
 
-pub use dop853::{Dop853, OdeError, Options, Stats, StepStatus};
+pub use dop853::{Dop853, StepStatus};
+pub use options::{OdeError, Options, Stats};
 pub use events::{integrate, locate_root, Crossing, EventFn, Outcome, StepView, StopReason};
 
 /// A fixed-size state vector: flat `[f64; N]` or nested `[[f64; N]; M]` (viewed flat).
