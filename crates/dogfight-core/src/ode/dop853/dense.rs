@@ -134,5 +134,4 @@ impl<S: OdeState> Dop853<S> {
             o[i] = c[0][i] + s * v;
         }
     }
-
 }

@@ -691,4 +691,3 @@ impl<S: OdeState> Dop853<S> {
         &self.opts
     }
 }
-
