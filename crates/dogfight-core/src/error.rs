@@ -35,6 +35,15 @@ pub enum Error {
         /// Whose controls are undefined.
         player: Player,
     },
+    /// A strategy that cannot be built from its name alone: it replays a backward solution
+    /// (`open-loop`; build [`crate::strategy::open_loop::OpenLoop`] from the solution).
+    #[error("{field}: strategy '{strategy}' replays a backward solution and is built from one, not by name")]
+    NeedsPath {
+        /// The setting that named the strategy, e.g. `pursuer`.
+        field: String,
+        /// The strategy's name.
+        strategy: &'static str,
+    },
     /// The integrator failed.
     #[error("integrator: {0}")]
     Ode(#[from] OdeError),

@@ -16,6 +16,7 @@ pub mod model;
 pub mod ode;
 pub mod params;
 pub mod quartic;
+pub mod registry;
 pub mod rng;
 pub mod solve;
 pub mod strategy;

@@ -16,9 +16,8 @@
 //! not the max); g is evaluated at each and the largest kept.
 
 use super::{KindParams, Reduced};
-use crate::model::{Direction, Vectogram};
+use crate::geom::{axpy, cross, dot, unit};
 use crate::quartic::{real_roots, time_to_go};
-use crate::strategy::{Decision, Diagnostics, Observation, Strategy};
 
 /// g(tau) for a reduced state (canonical frame).
 #[inline]
@@ -74,52 +73,48 @@ pub fn most_dangerous_time(p: &KindParams, s: &Reduced) -> (f64, f64) {
 
 /// G = max_{tau >= 0} g(tau), ft: the capture margin. Positive: inside the capture region (the
 /// drift enters the moving sphere by that much); negative: the evader escapes and, with
-/// [`EscapeLaw`], the range never falls below R + |G| whatever the pursuer does. +inf for
+/// the escape direction ([`escape_direction`], flown by
+/// [`crate::strategy::escape::EscapeLaw`]), the range never falls below R + |G| whatever the
+/// pursuer does. +inf for
 /// D > 0.
 pub fn capture_margin(p: &KindParams, s: &Reduced) -> f64 {
     most_dangerous_time(p, s).1
 }
 
-/// The documented escape strategy (for the evader; symmetric, so it can fly the pursuer
-/// too): push along z^ = (r + v tau)^, with tau the smallest valid root of (6-95) where there
-/// is one (the thesis's law, Eqs 6-96..6-98), and otherwise tau = tau_m, the argmax of g
-/// ([`most_dangerous_time`]). With m = z^(tau_m), dG/dt <= 0 against any pursuer (Danskin:
-/// dG/dt = -tau_m (z^.a + D) with a = F_E m - F_P l, and z^.a >= F_E - F_P = -D), so from
-/// G < 0 the range stays above R + |G|. Where the drift passes exactly through the pursuer
-/// (z = 0) it pushes perpendicular to the line of sight. `escape` on the command line of
-/// `capture-region`.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct EscapeLaw;
-
-impl EscapeLaw {
-    /// The direction for the relative state r, v with R and D.
-    pub fn direction(r: &[f64; 3], v: &[f64; 3], capture_radius: f64, d: f64) -> [f64; 3] {
-        let ttg = time_to_go(*r, *v, capture_radius, d);
-        let tau = match ttg.value {
-            Some(t) => t,
-            None => {
-                let p = KindParams { capture_radius, d };
-                let (t, _) = most_dangerous_time(&p, &super::reduce(*r, *v));
-                if t.is_finite() {
-                    t
-                } else {
-                    0.0
-                }
+/// The escape direction (for the evader; symmetric, so it serves the pursuer too): z^ =
+/// (r + v tau)^ for the relative state r, v with R and D, with tau the smallest valid root of
+/// (6-95) where there is one (the thesis's law, Eqs 6-96..6-98), and otherwise tau = tau_m,
+/// the argmax of g ([`most_dangerous_time`]). With m = z^(tau_m), dG/dt <= 0 against any
+/// pursuer (Danskin: dG/dt = -tau_m (z^.a + D) with a = F_E m - F_P l, and
+/// z^.a >= F_E - F_P = -D), so from G < 0 the range stays above R + |G|. Where the drift passes
+/// exactly through the pursuer (z = 0) the direction is perpendicular to the line of sight.
+pub fn escape_direction(r: &[f64; 3], v: &[f64; 3], capture_radius: f64, d: f64) -> [f64; 3] {
+    let ttg = time_to_go(*r, *v, capture_radius, d);
+    let tau = match ttg.value {
+        Some(t) => t,
+        None => {
+            let p = KindParams { capture_radius, d };
+            let (t, _) = most_dangerous_time(&p, &super::reduce(*r, *v));
+            if t.is_finite() {
+                t
+            } else {
+                0.0
             }
-        };
-        let z = [r[0] + v[0] * tau, r[1] + v[1] * tau, r[2] + v[2] * tau];
-        let scale = (crate::geom::dot(r, r) + crate::geom::dot(v, v) * tau * tau).sqrt();
-        let nz = crate::geom::dot(&z, &z).sqrt();
-        if nz > 1e-12 * scale && nz.is_finite() {
-            [z[0] / nz, z[1] / nz, z[2] / nz]
-        } else {
-            perpendicular(r)
         }
+    };
+    let z = axpy(r, tau, v);
+    let scale = (dot(r, r) + dot(v, v) * tau * tau).sqrt();
+    let nz = dot(&z, &z).sqrt();
+    if nz > 1e-12 * scale && nz.is_finite() {
+        [z[0] / nz, z[1] / nz, z[2] / nz]
+    } else {
+        perpendicular(r)
     }
 }
 
-/// A unit vector perpendicular to a (any, for a = 0).
-pub(crate) fn perpendicular(a: &[f64; 3]) -> [f64; 3] {
+/// A unit vector perpendicular to a (any, for a = 0): a x e_k with e_k the axis least aligned
+/// with a.
+pub fn perpendicular(a: &[f64; 3]) -> [f64; 3] {
     let k = if a[0].abs() <= a[1].abs() && a[0].abs() <= a[2].abs() {
         [1.0, 0.0, 0.0]
     } else if a[1].abs() <= a[2].abs() {
@@ -127,35 +122,5 @@ pub(crate) fn perpendicular(a: &[f64; 3]) -> [f64; 3] {
     } else {
         [0.0, 0.0, 1.0]
     };
-    let c = [
-        a[1] * k[2] - a[2] * k[1],
-        a[2] * k[0] - a[0] * k[2],
-        a[0] * k[1] - a[1] * k[0],
-    ];
-    let n = crate::geom::dot(&c, &c).sqrt();
-    if n > 0.0 {
-        [c[0] / n, c[1] / n, c[2] / n]
-    } else {
-        [1.0, 0.0, 0.0]
-    }
-}
-
-impl Strategy<Vectogram, 6> for EscapeLaw {
-    fn name(&self) -> &'static str {
-        "escape"
-    }
-
-    fn decide(&mut self, obs: &Observation<'_, Vectogram, 6>) -> Decision<Direction> {
-        let (r, v) = obs.relative();
-        let d = obs.model.force[0] - obs.model.force[1];
-        let ttg = time_to_go(r, v, obs.capture_radius, d);
-        Decision {
-            control: Direction(Self::direction(&r, &v, obs.capture_radius, d)),
-            diagnostics: Diagnostics {
-                time_to_go: ttg.value,
-                roots: Some(ttg.roots),
-                fallback: ttg.value.is_none(),
-            },
-        }
-    }
+    unit(&cross(a, &k)).unwrap_or([1.0, 0.0, 0.0])
 }

@@ -13,6 +13,7 @@ use super::{reduce, KindParams, Reduced};
 use crate::geom::{dot, unit_or};
 use crate::model::{Direction, Vectogram};
 use crate::quartic::real_roots;
+use crate::strategy::escape::EscapeLaw;
 use crate::strategy::{pure_pursuit::PurePursuitForce, vectogram::VectogramLaw};
 use crate::strategy::{Decision, Observation, Strategy};
 use crate::Player;
@@ -203,7 +204,7 @@ impl Strategy<Vectogram, 6> for Jitter {
 
 /// The strategies played against each other: the project's vectogram-model laws
 /// (`vectogram`, `pure-pursuit`; `open-loop` replays one backward path and is not a law from
-/// an arbitrary start), the documented [`super::EscapeLaw`], and two adversaries outside the
+/// an arbitrary start), the documented [`EscapeLaw`], and two adversaries outside the
 /// list: a fixed direction (the initial line of sight, or against it for the pursuer) and
 /// a seeded random direction at every update.
 pub fn roster(who: Player, start: &[[f64; 6]; 2]) -> Vec<Box<dyn Strategy<Vectogram, 6>>> {
@@ -217,7 +218,7 @@ pub fn roster(who: Player, start: &[[f64; 6]; 2]) -> Vec<Box<dyn Strategy<Vectog
     vec![
         Box::new(VectogramLaw),
         Box::new(PurePursuitForce),
-        Box::new(super::EscapeLaw),
+        Box::new(EscapeLaw),
         Box::new(Fixed(fixed)),
         Box::new(Jitter(0x1971 + who.index() as u64)),
     ]
@@ -318,7 +319,7 @@ impl Check {
 }
 
 /// Plays from `start`: inside the capture region (a valid root), the pursuer's vectogram law
-/// against every evader of [`roster`]; outside, the evader's [`super::EscapeLaw`] against
+/// against every evader of [`roster`]; outside, the evader's [`EscapeLaw`] against
 /// every pursuer of [`roster`]. Horizon: three times the Value plus 1 s, or (escape) twice
 /// sqrt(2R/|D|) (beyond which R + D tau^2/2 < 0: the evader's surplus exceeds R) plus twice
 /// the time the drift takes to cover the range, at least 30 s.
@@ -375,7 +376,7 @@ pub fn check(
                 capture_radius,
                 full,
                 pu.as_mut(),
-                &mut super::EscapeLaw,
+                &mut EscapeLaw,
                 opts,
             );
             plays.push((name, res));

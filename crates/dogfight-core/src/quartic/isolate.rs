@@ -1,38 +1,10 @@
-//! Derivative-based isolation of the real roots and the multiplicity rule (module docs of
-//! [`super`]): inflection points, then critical points, then roots, each level bracketed by
-//! the one below; a critical point within rounding of zero is a multiple root.
+//! Derivative-based isolation of the real roots (module docs of [`super`]): inflection
+//! points, then critical points, then roots, each level bracketed by the one below; a run of
+//! critical points that are zeros of p ([`super::multiplicity`]) is a multiple root.
 
+use super::multiplicity::{examine_all, Crit};
 use super::polish::{crits_of_slots, roots_of_slots, split};
-use super::{Quartic, Roots, ZERO_TOL};
-
-/// Up to four roots or critical points.
-#[derive(Clone, Copy)]
-pub(super) struct Buf<T: Copy> {
-    pub(super) n: usize,
-    pub(super) v: [T; 4],
-}
-
-impl<T: Copy + Default> Buf<T> {
-    #[inline]
-    pub(super) fn new() -> Self {
-        Buf {
-            n: 0,
-            v: [T::default(); 4],
-        }
-    }
-    #[inline]
-    pub(super) fn push(&mut self, t: T) {
-        debug_assert!(self.n < 4, "more than four roots");
-        if self.n < 4 {
-            self.v[self.n] = t;
-            self.n += 1;
-        }
-    }
-    #[inline]
-    pub(super) fn as_slice(&self) -> &[T] {
-        &self.v[..self.n]
-    }
-}
+use super::{Buf, Quartic, Roots, Slot, ZERO_TOL};
 
 /// Roots of the degree-n polynomial c (c[n] != 0), all of which lie in (-b, b).
 pub(super) fn solve(c: &Quartic, n: usize, b: f64) -> Roots {
@@ -76,7 +48,8 @@ fn derivative(c: &Quartic) -> Quartic {
 
 /// Roots of the quadratic c (c[2] != 0) in (-b, b), by the multiplicity rule at the vertex and
 /// the cancellation-free formula; `POLISH`: then refined on c like every other root (otherwise
-/// they serve as critical points of the cubic above, which [`examine`] polishes when needed).
+/// they serve as critical points of the cubic above, which
+/// [`examine`](super::multiplicity::examine) polishes when needed).
 fn quadratic<const POLISH: bool>(c: &Quartic, b: f64) -> Buf<f64> {
     let mut out = Buf::new();
     let (c0, c1, c2) = (c[0], c[1], c[2]);
@@ -117,111 +90,6 @@ fn quadratic<const POLISH: bool>(c: &Quartic, b: f64) -> Buf<f64> {
     out.push(r1.max(-b));
     out.push(r2.min(b));
     out
-}
-
-/// p(x), p'(x), p''(x), p'''(x) and S(x) for degree N.
-#[inline(always)]
-pub(super) fn eval_all<const N: usize>(c: &Quartic, x: f64) -> (f64, f64, f64, f64, f64) {
-    let a = x.abs();
-    let mut p = c[N];
-    let mut s = c[N].abs();
-    let mut d1 = 0.0;
-    let mut d2 = 0.0;
-    let mut d3 = 0.0;
-    let mut i = N;
-    while i > 0 {
-        i -= 1;
-        d3 = d3 * x + d2;
-        d2 = d2 * x + d1;
-        d1 = d1 * x + p;
-        p = p * x + c[i];
-        s = s * a + c[i].abs();
-    }
-    (p, d1, 2.0 * d2, 6.0 * d3, s)
-}
-
-/// An (approximate) critical point x of p with p, p' and p'' there, and whether it is a
-/// (multiple) root of p.
-#[derive(Clone, Copy, Default)]
-pub(super) struct Crit {
-    pub(super) x: f64,
-    pub(super) f: f64,
-    pub(super) f1: f64,
-    pub(super) f2: f64,
-    pub(super) zero: bool,
-}
-
-/// The multiplicity rule at the approximate critical point x, given p, p', p'', S there;
-/// `None` when x must first be polished (see [`examine`]).
-#[inline]
-pub(super) fn classify(x: f64, f: f64, f1: f64, f2: f64, s: f64) -> Option<Crit> {
-    let tol = ZERO_TOL * s;
-    let gap = if f1 == 0.0 {
-        0.0
-    } else {
-        f1 * f1 / (2.0 * f2.abs())
-    };
-    (f.abs() > 2.0 * gap + tol).then_some(Crit {
-        x,
-        f,
-        f1,
-        f2,
-        zero: false,
-    })
-}
-
-/// Evaluates p at the (approximate) critical point x and applies the multiplicity rule.
-///
-/// The critical points come from the level below to about 1e-7 relative only. Where that
-/// could matter, i.e. where |p(x)| is not clearly larger than the quadratic-model gap
-/// p'^2 / (2 |p''|) between p(x) and the true extremum value, x is first polished to
-/// convergence by Newton's method on p' (a few steps at most; only near a tangency), so that a
-/// multiple root is also located as well as its critical point allows.
-pub(super) fn examine<const N: usize>(c: &Quartic, x: f64) -> Crit {
-    let mut x = x;
-    let mut k = 0;
-    loop {
-        let (f, f1, f2, _, s) = eval_all::<N>(c, x);
-        if let Some(crit) = classify(x, f, f1, f2, s) {
-            return crit;
-        }
-        let dx = f1 / f2;
-        let polishable = dx.abs() <= (1.0 / 32.0) * x.abs(); // (false for NaN)
-        if k == 6 || !polishable || dx.abs() <= 2.0 * f64::EPSILON * x.abs() {
-            return Crit {
-                x,
-                f,
-                f1,
-                f2,
-                zero: f.abs() <= ZERO_TOL * s,
-            };
-        }
-        x -= dx;
-        k += 1;
-    }
-}
-
-/// [`examine`] for each of the sorted points xs, keeping them sorted.
-fn examine_all<const N: usize>(c: &Quartic, xs: &Buf<f64>) -> Buf<Crit> {
-    let mut out = Buf::new();
-    let mut floor = f64::NEG_INFINITY;
-    for &x in xs.as_slice() {
-        let e = examine::<N>(c, x.max(floor));
-        floor = e.x;
-        out.push(e);
-    }
-    out
-}
-
-/// A root to find: a bracket (lo, hi) with sign p(lo) = `pos_lo` and a start, or (`multiple`)
-/// a copy of the multiple root `lo`.
-#[derive(Clone, Copy, Default)]
-pub(super) struct Slot {
-    pub(super) lo: f64,
-    pub(super) hi: f64,
-    pub(super) guess: f64,
-    pub(super) pos_lo: bool,
-    pub(super) multiple: bool,
 }
 
 /// The roots of the degree-N polynomial c in (-b, b) given its sorted, examined critical

@@ -91,8 +91,8 @@
 //!
 //! * `mod.rs`: the types, evaluation, and [`try_real_roots`] (degree, scaling, deflation);
 //! * `bounds.rs`: exact powers of two and the root bounds that close the outer brackets;
-//! * `isolate.rs`: derivative-based isolation and the multiplicity rule (brackets and
-//!   multiple roots);
+//! * `isolate.rs`: derivative-based isolation (brackets and runs of multiple roots);
+//! * `multiplicity.rs`: the multiplicity rule at a critical point;
 //! * `polish.rs`: the safeguarded Halley iteration in lock step;
 //! * `vectogram.rs`: the time-to-go quartic of Eq. (6-95) and its validity rule.
 
@@ -101,6 +101,7 @@ use core::ops::Deref;
 
 mod bounds;
 mod isolate;
+mod multiplicity;
 mod polish;
 mod vectogram;
 
@@ -293,4 +294,46 @@ pub fn try_real_roots(c: Quartic) -> Result<Roots, PolyError> {
     }
     out.sort();
     Ok(out)
+}
+
+// Internal values shared by the stages.
+
+/// Up to four roots or critical points.
+#[derive(Clone, Copy)]
+struct Buf<T: Copy> {
+    n: usize,
+    v: [T; 4],
+}
+
+impl<T: Copy + Default> Buf<T> {
+    #[inline]
+    fn new() -> Self {
+        Buf {
+            n: 0,
+            v: [T::default(); 4],
+        }
+    }
+    #[inline]
+    fn push(&mut self, t: T) {
+        debug_assert!(self.n < 4, "more than four roots");
+        if self.n < 4 {
+            self.v[self.n] = t;
+            self.n += 1;
+        }
+    }
+    #[inline]
+    fn as_slice(&self) -> &[T] {
+        &self.v[..self.n]
+    }
+}
+
+/// A root to find: a bracket (lo, hi) with sign p(lo) = `pos_lo` and a start, or (`multiple`)
+/// a copy of the multiple root `lo`.
+#[derive(Clone, Copy, Default)]
+struct Slot {
+    lo: f64,
+    hi: f64,
+    guess: f64,
+    pos_lo: bool,
+    multiple: bool,
 }

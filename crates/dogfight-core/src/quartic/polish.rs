@@ -2,8 +2,8 @@
 //! brackets of a level in lock step so that their independent evaluations overlap.
 
 use super::bounds::lower_bound;
-use super::isolate::{classify, eval_all, examine, Buf, Crit, Slot};
-use super::Quartic;
+use super::multiplicity::{classify, eval_all, examine, Crit};
+use super::{Buf, Quartic, Slot};
 
 /// Iterations per bracket before giving up (the bracket keeps the result valid anyway).
 const MAX_ITER: usize = 100;

@@ -47,7 +47,7 @@ pub struct Pseudo {
 }
 
 impl Pseudo {
-    /// The command-line name of the law.
+    /// The law's name in [`crate::registry`].
     pub fn variant_name(&self) -> &'static str {
         match self.variant {
             Variant::Pseudo => "pseudo",

@@ -60,7 +60,7 @@ pub fn direction_or_los(
     (dir, diagnostics)
 }
 
-/// The vectogram law for the vectogram model, `vectogram` on the command line.
+/// The vectogram law for the vectogram model (`vectogram` in [`crate::registry`]).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct VectogramLaw;
 
