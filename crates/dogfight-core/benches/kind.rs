@@ -9,31 +9,19 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use dogfight_core::kind::{capture_margin, classify, KindParams, Reduced};
+use dogfight_core::rng::{uniform, unit_interval, Salt};
 
 const BATCH: usize = 4096;
 
-/// splitmix64, uniform in [0, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
+/// Start i of the batch: stream i of the benchmark seed ([`dogfight_core::rng`]).
 fn batch() -> Vec<Reduced> {
-    let mut g = Rng(0x6a3e_0f19_7100);
-    (0..BATCH)
-        .map(|_| {
+    (0..BATCH as u64)
+        .map(|i| {
+            let g = &mut Salt::TEST.stream(0x6a3e_0f19_7100, i);
             Reduced::new(
-                5000.0 * 20f64.powf(g.next()),
-                6000.0 * g.next() - 3000.0,
-                3000.0 * g.next(),
+                5000.0 * 20f64.powf(unit_interval(g)),
+                uniform(g, -3000.0, 3000.0),
+                uniform(g, 0.0, 3000.0),
             )
         })
         .collect()

@@ -7,47 +7,26 @@
 //!     cargo bench -p dogfight-core --bench quartic
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use dogfight_core::geom::scale;
 use dogfight_core::quartic::{real_roots, time_to_go, vectogram_quartic};
+use dogfight_core::rng::{uniform, unit_vector, Salt};
 use std::time::Instant;
 
 const BATCH: usize = 1024;
 const BIG_R: f64 = 5000.0;
 
-/// splitmix64, uniform in [0, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn unit(&mut self) -> [f64; 3] {
-        let z = 2.0 * self.next() - 1.0;
-        let phi = std::f64::consts::TAU * self.next();
-        let s = (1.0 - z * z).sqrt();
-        [s * phi.cos(), s * phi.sin(), z]
-    }
-}
-
 type Case = ([f64; 3], [f64; 3], f64);
 
+/// Case i of the batch: stream i of the benchmark seed ([`dogfight_core::rng`]).
 fn batch() -> Vec<Case> {
-    let mut g = Rng(0x5eed_1971);
-    (0..BATCH)
-        .map(|_| {
-            let rr = 10f64.powf(3.0 + 2.0 * g.next());
-            let sv = 3000.0 * g.next();
-            let (ur, uv) = (g.unit(), g.unit());
-            let d = 600.0 * g.next() - 300.0;
-            (
-                [rr * ur[0], rr * ur[1], rr * ur[2]],
-                [sv * uv[0], sv * uv[1], sv * uv[2]],
-                d,
-            )
+    (0..BATCH as u64)
+        .map(|i| {
+            let g = &mut Salt::TEST.stream(0x5eed_1971, i);
+            let rr = 10f64.powf(uniform(g, 3.0, 5.0));
+            let sv = uniform(g, 0.0, 3000.0);
+            let (ur, uv) = (unit_vector(g), unit_vector(g));
+            let d = uniform(g, -300.0, 300.0);
+            (scale(rr, &ur), scale(sv, &uv), d)
         })
         .collect()
 }

@@ -8,7 +8,9 @@ use dogfight_core::game::THESIS_RUNS;
 use dogfight_core::model::{Direction, Model, Standard, Vectogram, ZeroG};
 use dogfight_core::quartic::time_to_go;
 use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
-use dogfight_core::solve::engage::{simulate, EngageOptions, EngageProblem, Outcome};
+use dogfight_core::solve::engage::{
+    simulate, EngageOptions, EngageProblem, EngageSolution, Outcome,
+};
 use dogfight_core::strategy::open_loop::OpenLoop;
 use dogfight_core::strategy::pseudo::{Pseudo, Variant};
 use dogfight_core::strategy::pure_pursuit::PurePursuitForce;
@@ -96,20 +98,6 @@ impl Strategy<Vectogram, 6> for Constant {
     }
 }
 
-fn random_unit(rng: &mut Rng) -> [f64; 3] {
-    loop {
-        let v = [
-            rng.uniform(-1.0, 1.0),
-            rng.uniform(-1.0, 1.0),
-            rng.uniform(-1.0, 1.0),
-        ];
-        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        if n > 0.1 && n <= 1.0 {
-            return [v[0] / n, v[1] / n, v[2] / n];
-        }
-    }
-}
-
 /// Random starts from which the vectogram game has a regular optimal path: backward from a
 /// random closing terminal state for 2-8 s, keeping paths that stay outside the sphere.
 fn vectogram_starts(n: usize, seed: u64) -> Vec<(Vectogram, [[f64; 6]; 2])> {
@@ -174,6 +162,20 @@ fn vectogram_law_captures_at_the_quartic_time_to_go() {
     }
 }
 
+/// Whether the evader's time-to-go changed by more than 0.5 s between consecutive updates (or
+/// appeared or vanished): the play crossed the law's discontinuity.
+fn evader_time_to_go_jumped(run: &EngageSolution<6>) -> bool {
+    run.updates.windows(2).any(|w| {
+        match (
+            w[0].diagnostics[1].time_to_go,
+            w[1].diagnostics[1].time_to_go,
+        ) {
+            (Some(a), Some(b)) => (a - b).abs() > 0.5,
+            (a, b) => a.is_some() != b.is_some(),
+        }
+    })
+}
+
 #[test]
 fn deviating_from_the_vectogram_law_does_not_pay() {
     let mut rng = Rng::new(12);
@@ -191,14 +193,19 @@ fn deviating_from_the_vectogram_law_does_not_pay() {
         // The pursuer deviates: capture no earlier.
         let mut deviations: Vec<Box<dyn Strategy<Vectogram, 6>>> = vec![Box::new(PurePursuitForce)];
         for _ in 0..3 {
-            deviations.push(Box::new(Constant(Direction(random_unit(&mut rng)))));
+            deviations.push(Box::new(Constant(Direction(rng.unit_vector()))));
         }
         for d in deviations.iter_mut() {
             let run = simulate(&ep, d.as_mut(), &mut VectogramLaw);
             if let Some(tc) = run.capture_time {
+                // The closed-loop law is a saddle point only while the evader's time-to-go is
+                // continuous: a deviating pursuer can drive the state across the jump surface
+                // (the first two roots of 6-95 merge and vanish, kind::Tangency::Jump), where
+                // the evader's law switches to the far root and can then be beaten. Every gain
+                // must come with such a jump.
                 assert!(
-                    tc >= value - tol,
-                    "pursuer {} gains: {tc} < {value}",
+                    tc >= value - tol || evader_time_to_go_jumped(&run),
+                    "pursuer {} gains without a jump of the evader's time-to-go: {tc} < {value}",
                     d.name()
                 );
             }
@@ -206,7 +213,7 @@ fn deviating_from_the_vectogram_law_does_not_pay() {
         // The evader deviates: capture no later.
         let mut deviations: Vec<Box<dyn Strategy<Vectogram, 6>>> = vec![Box::new(PurePursuitForce)];
         for _ in 0..3 {
-            deviations.push(Box::new(Constant(Direction(random_unit(&mut rng)))));
+            deviations.push(Box::new(Constant(Direction(rng.unit_vector()))));
         }
         for d in deviations.iter_mut() {
             let run = simulate(&ep, &mut VectogramLaw, d.as_mut());

@@ -12,14 +12,16 @@ use dogfight_core::kind::{
 use dogfight_core::model::Vectogram;
 use dogfight_core::quartic::time_to_go;
 use dogfight_core::strategy::vectogram::VectogramLaw;
-use dogfight_core::Error;
+use dogfight_core::{geom, Error};
 use proptest::prelude::*;
+
+mod common;
 
 const R: f64 = 5000.0;
 
+/// a / |a| for |a| > 1e-3 (a uniform direction from a uniform point of the cube).
 fn unit(a: [f64; 3]) -> Option<[f64; 3]> {
-    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-    (n > 1e-3).then(|| [a[0] / n, a[1] / n, a[2] / n])
+    geom::unit(&a).filter(|_| geom::norm(&a) > 1e-3)
 }
 
 /// Smallest gap between consecutive roots, relative to the larger magnitude (near a double
@@ -50,27 +52,8 @@ fn arb_state() -> impl Strategy<Value = ([f64; 3], [f64; 3], f64)> {
         })
 }
 
-/// Reproducible runs: a fixed seed unless PROPTEST_RNG_SEED says otherwise (proptest's
-/// default is a new random seed each run, which made CI results depend on luck); no
-/// failure-persistence files in the source tree; PROPTEST_CASES overrides the count.
-fn config(cases: u32) -> ProptestConfig {
-    let env = ProptestConfig::default();
-    ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(cases),
-        rng_seed: match env.rng_seed {
-            proptest::test_runner::RngSeed::Random => proptest::test_runner::RngSeed::Fixed(1971),
-            seed => seed,
-        },
-        failure_persistence: None,
-        ..env
-    }
-}
-
 proptest! {
-    #![proptest_config(config(2000))]
+    #![proptest_config(common::proptest_config(2000))]
 
     /// The quartic's roots from the full 6-D relative state equal those from its three
     /// invariants.

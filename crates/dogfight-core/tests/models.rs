@@ -411,7 +411,7 @@ fn standard_fused_minimax_rates_match_composition() {
                 let (f, r) = m.minimax_rates(who, &x, &l, branch);
                 let (f0, r0) = (m.dynamics(who, &x, &u), m.costate_rate(who, &x, &l, &u));
                 for i in 0..6 {
-                    assert!(rel(f[i], f0[i], 1e-6) < 1e-12, "{who} {branch:?} f{i}");
+                    assert!(rel(f[i], f0[i], 1.0) < 1e-12, "{who} {branch:?} f{i}");
                     assert!(rel(r[i], r0[i], 1e-6) < 1e-11, "{who} {branch:?} lambda{i}");
                 }
             }

@@ -14,31 +14,24 @@
 // (the reference is a 1-based transcription; index loops keep it recognisable)
 #![allow(clippy::needless_range_loop)]
 
+use dogfight_core::geom::{axpy, dot, norm};
 use dogfight_core::quartic::{
     real_roots, time_to_go, try_real_roots, vectogram_quartic, PolyError, Roots,
 };
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 
+mod common;
+
 const EPS: f64 = f64::EPSILON;
 
-/// No failure-persistence files in the source tree; `PROPTEST_CASES` overrides the count;
-/// a fixed seed unless PROPTEST_RNG_SEED says otherwise (reproducible runs).
+/// The shared configuration ([`common::proptest_config`]) without a bound on rejected
+/// draws (several generators here filter heavily, e.g. for well-separated roots).
 fn config(cases: u32) -> ProptestConfig {
-    let env = ProptestConfig::default();
     ProptestConfig {
-        rng_seed: match env.rng_seed {
-            proptest::test_runner::RngSeed::Random => proptest::test_runner::RngSeed::Fixed(1971),
-            seed => seed,
-        },
-        cases: std::env::var("PROPTEST_CASES")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(cases),
         max_global_rejects: u32::MAX,
         max_local_rejects: u32::MAX,
-        failure_persistence: None,
-        ..env
+        ..common::proptest_config(cases)
     }
 }
 
@@ -1029,18 +1022,6 @@ fn invalid_coefficients() {
 // ------------------------------------------------------------------------------------
 
 const BIG_R: f64 = 5000.0;
-
-fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn norm(a: &[f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-
-fn axpy(a: &[f64; 3], t: f64, b: &[f64; 3]) -> [f64; 3] {
-    [a[0] + t * b[0], a[1] + t * b[1], a[2] + t * b[2]]
-}
 
 /// Uniform on the unit sphere.
 fn unit3() -> impl Strategy<Value = [f64; 3]> {

@@ -10,9 +10,10 @@
 //! engagement as escaped by the very root criterion under test; this does not.)
 
 use super::{reduce, KindParams, Reduced};
-use crate::geom::{dot, unit_or};
+use crate::geom::{dot, scale, sub, unit_or};
 use crate::model::{Direction, Vectogram};
 use crate::quartic::real_roots;
+use crate::rng;
 use crate::strategy::escape::EscapeLaw;
 use crate::strategy::{pure_pursuit::PurePursuitForce, vectogram::VectogramLaw};
 use crate::strategy::{Decision, Observation, Strategy};
@@ -86,15 +87,11 @@ pub fn play(
                 if i == 0 { &mut *pursuer } else { &mut *evader };
             let u = unit_or(&law.decide(&obs).control.0, &los(&y, who));
             let f = model.force[i];
-            acc[i] = [f * u[0], f * u[1], f * u[2]];
+            acc[i] = scale(f, &u);
         }
         res.updates += 1;
         let (r, v) = rel(&y);
-        let a = [
-            acc[1][0] - acc[0][0],
-            acc[1][1] - acc[0][1],
-            acc[1][2] - acc[0][2],
-        ];
+        let a = sub(&acc[1], &acc[0]);
         // |r + v s + a s^2/2|^2 - R^2, ascending in s.
         let (rr, rv, vv, ra, va, aa) = (
             dot(&r, &r),
@@ -150,10 +147,12 @@ pub fn play(
     res
 }
 
+/// r = r_E - r_P and v = v_E - v_P of the states `[x_P, x_E]`.
 fn rel(y: &[[f64; 6]; 2]) -> ([f64; 3], [f64; 3]) {
+    let part = |x: &[f64; 6], k: usize| [x[k], x[k + 1], x[k + 2]];
     (
-        [y[1][0] - y[0][0], y[1][1] - y[0][1], y[1][2] - y[0][2]],
-        [y[1][3] - y[0][3], y[1][4] - y[0][4], y[1][5] - y[0][5]],
+        sub(&part(&y[1], 0), &part(&y[0], 0)),
+        sub(&part(&y[1], 3), &part(&y[0], 3)),
     )
 }
 
@@ -175,18 +174,15 @@ impl Strategy<Vectogram, 6> for Fixed {
     }
 }
 
-/// A pseudo-random direction at every update (splitmix64, seeded: deterministic).
-#[derive(Debug, Clone, Copy)]
-pub struct Jitter(pub u64);
+/// A pseudo-random direction at every update, uniform on the sphere: the ChaCha8 stream
+/// `index` of `seed` ([`crate::rng`]), so a play is deterministic.
+#[derive(Debug, Clone)]
+pub struct Jitter(rng::Rng);
 
 impl Jitter {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
+    /// The adversary drawing from stream `index` of `seed`.
+    pub fn new(seed: u64, index: u64) -> Self {
+        Jitter(rng::stream(seed, index))
     }
 }
 
@@ -195,10 +191,7 @@ impl Strategy<Vectogram, 6> for Jitter {
         "random"
     }
     fn decide(&mut self, _obs: &Observation<'_, Vectogram, 6>) -> Decision<Direction> {
-        let z = 2.0 * self.next() - 1.0;
-        let phi = core::f64::consts::TAU * self.next();
-        let s = (1.0 - z * z).sqrt();
-        Decision::plain(Direction([s * phi.cos(), s * phi.sin(), z]))
+        Decision::plain(Direction(rng::unit_vector(&mut self.0)))
     }
 }
 
@@ -220,7 +213,7 @@ pub fn roster(who: Player, start: &[[f64; 6]; 2]) -> Vec<Box<dyn Strategy<Vectog
         Box::new(PurePursuitForce),
         Box::new(EscapeLaw),
         Box::new(Fixed(fixed)),
-        Box::new(Jitter(0x1971 + who.index() as u64)),
+        Box::new(Jitter::new(0x1971, who.index() as u64)),
     ]
 }
 
