@@ -5,6 +5,7 @@ mod common;
 
 use common::Rng;
 use dogfight_core::game::THESIS_RUNS;
+use dogfight_core::geom::{norm, sub};
 use dogfight_core::model::{Direction, Model, Standard, Vectogram, ZeroG};
 use dogfight_core::quartic::time_to_go;
 use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
@@ -42,7 +43,7 @@ fn replay_check<const N: usize, M: Model<N>>(model: M, t: TerminalState, label: 
     let start_range = {
         let a = model.kinematics(Player::Pursuer, &start[0]).pos;
         let b = model.kinematics(Player::Evader, &start[1]).pos;
-        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+        norm(&sub(&a, &b))
     };
     let expected = match sol.entered_capture_sphere {
         None => 10.0,
@@ -61,7 +62,7 @@ fn replay_check<const N: usize, M: Model<N>>(model: M, t: TerminalState, label: 
         for who in Player::BOTH {
             let a = model.kinematics(who, &run.final_state[who.index()]).pos;
             let b = model.kinematics(who, &sol.terminal.y[2 * who.index()]).pos;
-            let d = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+            let d = norm(&sub(&a, &b));
             assert!(d < 1.0, "{label} {who}: terminal position off by {d} ft");
         }
     }

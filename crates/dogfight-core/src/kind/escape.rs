@@ -16,7 +16,7 @@
 //! not the max); g is evaluated at each and the largest kept.
 
 use super::{KindParams, Reduced};
-use crate::geom::{axpy, cross, dot, unit};
+use crate::geom::{axpy, cross, dot, norm, unit};
 use crate::quartic::{real_roots, time_to_go};
 
 /// g(tau) for a reduced state (canonical frame).
@@ -104,7 +104,7 @@ pub fn escape_direction(r: &[f64; 3], v: &[f64; 3], capture_radius: f64, d: f64)
     };
     let z = axpy(r, tau, v);
     let scale = (dot(r, r) + dot(v, v) * tau * tau).sqrt();
-    let nz = dot(&z, &z).sqrt();
+    let nz = norm(&z);
     if nz > 1e-12 * scale && nz.is_finite() {
         [z[0] / nz, z[1] / nz, z[2] / nz]
     } else {

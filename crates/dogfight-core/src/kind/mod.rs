@@ -49,7 +49,7 @@ pub mod level_set;
 pub mod play;
 
 use crate::error::{finite, positive, Error};
-use crate::geom::dot;
+use crate::geom::{axpy, dot, norm};
 use crate::quartic::{real_roots, Quartic, Roots};
 
 pub use barrier::{double_root_state, DoubleRoot};
@@ -116,17 +116,17 @@ pub fn reduce(r: [f64; 3], v: [f64; 3]) -> Reduced {
         return Reduced {
             rho,
             v_r: 0.0,
-            v_t: dot(&v, &v).sqrt(),
+            v_t: norm(&v),
         };
     }
     let v_r = dot(&r, &v) / rho;
     // v - v_r r^ computed directly (not sqrt(v.v - v_r^2), which cancels for v along r).
     let k = v_r / rho;
-    let w = [v[0] - k * r[0], v[1] - k * r[1], v[2] - k * r[2]];
+    let w = axpy(&v, -k, &r);
     Reduced {
         rho,
         v_r,
-        v_t: dot(&w, &w).sqrt(),
+        v_t: norm(&w),
     }
 }
 

@@ -10,7 +10,7 @@
 //! engagement as escaped by the very root criterion under test; this does not.)
 
 use super::{reduce, KindParams, Reduced};
-use crate::geom::{dot, scale, sub, unit_or};
+use crate::geom::{dot, norm, scale, sub, unit_or};
 use crate::model::{Direction, Vectogram};
 use crate::quartic::real_roots;
 use crate::rng;
@@ -58,7 +58,7 @@ pub fn play(
     let (r0, _) = rel(&y);
     let mut res = PlayResult {
         capture_time: None,
-        min_range: dot(&r0, &r0).sqrt(),
+        min_range: norm(&r0),
         min_range_time: 0.0,
         updates: 0,
     };
@@ -124,7 +124,7 @@ pub fn play(
                 r[1] + v[1] * s + 0.5 * a[1] * s * s,
                 r[2] + v[2] * s + 0.5 * a[2] * s * s,
             ];
-            let d = dot(&p, &p).sqrt();
+            let d = norm(&p);
             if d < res.min_range {
                 res.min_range = d;
                 res.min_range_time = t + s;

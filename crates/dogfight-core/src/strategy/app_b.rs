@@ -9,7 +9,7 @@
 //! to C_Lmax, and C_Lmax otherwise.
 
 use super::{Decision, Observation, Strategy};
-use crate::geom::{dot, flight_frame};
+use crate::geom::{dot, flight_frame, norm};
 use crate::model::{lift_from_direction, Lift, Standard};
 
 /// `app-b`.
@@ -23,7 +23,7 @@ impl Strategy<Standard, 6> for RangeAcceleration {
 
     fn decide(&mut self, obs: &Observation<'_, Standard, 6>) -> Decision<Lift> {
         let (r, _) = obs.relative();
-        let n = dot(&r, &r).sqrt();
+        let n = norm(&r);
         let a = &obs.model.aircraft[obs.me.index()];
         let x = obs.own;
         if n == 0.0 {
