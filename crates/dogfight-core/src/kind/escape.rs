@@ -72,11 +72,9 @@ pub fn most_dangerous_time(p: &KindParams, s: &Reduced) -> (f64, f64) {
 }
 
 /// G = max_{tau >= 0} g(tau), ft: the capture margin. Positive: inside the capture region (the
-/// drift enters the moving sphere by that much); negative: the evader escapes and, with
-/// the escape direction ([`escape_direction`], flown by
-/// [`crate::strategy::escape::EscapeLaw`]), the range never falls below R + |G| whatever the
-/// pursuer does. +inf for
-/// D > 0.
+/// drift enters the moving sphere by that much); negative: the evader escapes and, pushing
+/// along [`escape_direction`] ([`crate::strategy::escape::EscapeLaw`]), keeps the range above
+/// R + |G| whatever the pursuer does. +inf for D > 0.
 pub fn capture_margin(p: &KindParams, s: &Reduced) -> f64 {
     most_dangerous_time(p, s).1
 }
