@@ -3,7 +3,7 @@
 //!
 //! The [`Strategy`] trait and the laws live in [`crate::strategy`]; this module only looks
 //! them up (it is the one place that knows every law, including
-//! [`Optimal`](crate::strategy::optimal::Optimal), which needs the shooting solver). Nothing
+//! [`Optimal`], which needs the shooting solver). Nothing
 //! in the crate imports it, so it closes no import cycle. Its errors name the offending
 //! setting (`field`) and carry the data; front ends word them.
 //!
