@@ -4,9 +4,11 @@
 
 pub mod acmi;
 pub mod initial;
+pub mod markup;
 pub mod output;
 pub mod plot;
 pub mod scenario;
+pub mod style;
 pub mod sweep;
 
 pub use scenario::{BackwardScenario, Scenario, ScenarioError};

@@ -43,10 +43,15 @@
 //! - **Relative space**: the evader's path is r_E - r_P; the pursuer is one marker at the
 //!   origin, with a line to the floor.
 
+pub mod appendix;
 pub mod figure;
+mod labels;
+mod project;
 mod raster;
 mod read;
 pub mod region;
+mod svg;
+mod track;
 
 pub use figure::{default_caption, Figure};
 pub use raster::{render_png, render_png_scaled};
@@ -229,9 +234,14 @@ impl Who {
     }
 
     fn index(self) -> usize {
+        self.player().index()
+    }
+
+    /// The same aircraft as the core's [`Player`](dogfight_core::Player).
+    pub fn player(self) -> dogfight_core::Player {
         match self {
-            Who::Pursuer => 0,
-            Who::Evader => 1,
+            Who::Pursuer => dogfight_core::Player::Pursuer,
+            Who::Evader => dogfight_core::Player::Evader,
         }
     }
 }

@@ -5,6 +5,9 @@
 
 use std::fmt::Write as _;
 
+use super::labels::{fit, text_width, wrap};
+use crate::markup::escape as esc;
+
 const WIDTH: f64 = 960.0;
 const HEIGHT: f64 = 720.0;
 const FONT: &str = "DejaVu Sans Mono, monospace";
@@ -78,13 +81,6 @@ pub struct Chart {
     pub notes: Vec<String>,
 }
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
 /// Ticks at 1, 2 or 5 times a power of ten, 4..10 of them.
 fn ticks(lo: f64, hi: f64) -> Vec<f64> {
     let span = hi - lo;
@@ -115,6 +111,44 @@ fn fmt_tick(v: f64) -> String {
     }
 }
 
+/// A legend entry's text at (`x`, `ly`), wrapped to the page's right edge; moves `ly` past
+/// it.
+fn legend_text(x: f64, ly: &mut f64, label: &str) -> String {
+    let mut out = String::new();
+    for (k, l) in wrap(label, 12.0, WIDTH - 4.0 - x, 1).iter().enumerate() {
+        if k > 0 {
+            *ly += 14.0;
+        }
+        let _ = write!(out, r#"<text x="{x}" y="{}">{}</text>"#, *ly, esc(l));
+    }
+    *ly += 20.0;
+    out
+}
+
+/// The notes wrapped to `width` px, at the largest of 11, 10 and 9 px whose lines (pitch
+/// 1.27 em) fit in `height` px; at 9 px, those that fit, the last ending in an ellipsis.
+fn notes_fitted(notes: &[String], width: f64, height: f64) -> (f64, Vec<String>) {
+    let room = |size: f64| (height / (1.27 * size)).floor() as usize + 1;
+    let wrapped = |size: f64| -> Vec<String> {
+        notes.iter().flat_map(|n| wrap(n, size, width, 2)).collect()
+    };
+    for size in [11.0, 10.0] {
+        let lines = wrapped(size);
+        if lines.len() <= room(size) {
+            return (size, lines);
+        }
+    }
+    let mut lines = wrapped(9.0);
+    if lines.len() > room(9.0) {
+        lines.truncate(room(9.0));
+        if let Some(last) = lines.last_mut() {
+            let keep = ((width / text_width("x", 9.0)) as usize).saturating_sub(1);
+            *last = last.chars().take(keep).collect::<String>() + "\u{2026}";
+        }
+    }
+    (9.0, lines)
+}
+
 /// The chart as SVG text (960 x 720).
 pub fn render_chart_svg(c: &Chart) -> String {
     let (x0, x1) = c.x_range;
@@ -136,11 +170,21 @@ pub fn render_chart_svg(c: &Chart) -> String {
         s,
         r#"<defs><clipPath id="plot"><rect x="{LEFT}" y="{TOP}" width="{pw}" height="{ph}"/></clipPath></defs>"#
     );
-    let _ = writeln!(
-        s,
-        r#"<text class="title" x="12" y="30" font-size="14">{}</text>"#,
-        esc(&c.title)
-    );
+    // The title above the plot: one line at 14 px where it fits, else two, set smaller if
+    // need be.
+    let (size, lines) = fit(&c.title, WIDTH - 24.0, &[14.0, 13.0, 12.0, 11.0], 2);
+    for (k, l) in lines.iter().enumerate() {
+        let y = if lines.len() == 1 {
+            30.0
+        } else {
+            22.0 + 18.0 * k as f64
+        };
+        let _ = writeln!(
+            s,
+            r#"<text class="title" x="12" y="{y}" font-size="{size}">{}</text>"#,
+            esc(l)
+        );
+    }
     if let Some(cells) = &c.cells {
         let (nx, ny) = (cells.nx.max(1), cells.ny.max(1));
         let cw = pw / nx as f64;
@@ -197,19 +241,22 @@ pub fn render_chart_svg(c: &Chart) -> String {
             fmt_tick(t)
         );
     }
+    // Axis labels, each on one line within the plot's side (smaller, or cut, if too long).
+    let (xs, xl) = fit(&c.x_label, pw + LEFT, &[12.0, 11.0, 10.0], 1);
     let _ = writeln!(
         s,
-        r#"<text class="label x" x="{}" y="{}" text-anchor="middle">{}</text>"#,
+        r#"<text class="label x" x="{}" y="{}" text-anchor="middle" font-size="{xs}">{}</text>"#,
         LEFT + pw / 2.0,
         TOP + ph + 38.0,
-        esc(&c.x_label)
+        esc(&xl[0])
     );
+    let (ys, yl) = fit(&c.y_label, ph, &[12.0, 11.0, 10.0], 1);
     let _ = writeln!(
         s,
-        r#"<text class="label y" x="20" y="{}" text-anchor="middle" transform="rotate(-90 20 {})">{}</text>"#,
+        r#"<text class="label y" x="20" y="{}" text-anchor="middle" font-size="{ys}" transform="rotate(-90 20 {})">{}</text>"#,
         TOP + ph / 2.0,
         TOP + ph / 2.0,
-        esc(&c.y_label)
+        esc(&yl[0])
     );
     // lines
     let _ = writeln!(s, r#"<g clip-path="url(#plot)">"#);
@@ -247,12 +294,19 @@ pub fn render_chart_svg(c: &Chart) -> String {
             continue;
         }
         let (x, y) = (sx(m.x), sy(m.y));
+        // The label up and to the right of the point, or on the other side of it where it
+        // would leave the plot (which clips it).
+        let w = text_width(&m.label, 11.0);
+        let (tx, anchor) = if x + 6.0 + w > LEFT + pw {
+            (x - 6.0, "end")
+        } else {
+            (x + 6.0, "start")
+        };
+        let ty = if y - 6.0 - 11.0 < TOP { y + 16.0 } else { y - 6.0 };
         let _ = writeln!(
             s,
-            r#"<g class="mark"><circle cx="{x:.2}" cy="{y:.2}" r="4" fill="{}"/><text x="{:.2}" y="{:.2}" font-size="11">{}</text></g>"#,
+            r#"<g class="mark"><circle cx="{x:.2}" cy="{y:.2}" r="4" fill="{}"/><text x="{tx:.2}" y="{ty:.2}" font-size="11" text-anchor="{anchor}">{}</text></g>"#,
             m.color,
-            x + 6.0,
-            y - 6.0,
             esc(&m.label)
         );
     }
@@ -268,13 +322,10 @@ pub fn render_chart_svg(c: &Chart) -> String {
             }
             let _ = writeln!(
                 s,
-                r##"<rect x="{lx}" y="{}" width="14" height="14" fill="{color}" stroke="#333"/><text x="{}" y="{}">{}</text>"##,
+                r##"<rect x="{lx}" y="{}" width="14" height="14" fill="{color}" stroke="#333"/>{}"##,
                 ly - 11.0,
-                lx + 20.0,
-                ly,
-                esc(label)
+                legend_text(lx + 20.0, &mut ly, label)
             );
-            ly += 20.0;
         }
     }
     for l in c.lines.iter().filter(|l| !l.label.is_empty()) {
@@ -285,24 +336,25 @@ pub fn render_chart_svg(c: &Chart) -> String {
         };
         let _ = writeln!(
             s,
-            r#"<line x1="{lx}" y1="{}" x2="{}" y2="{}" stroke="{}" stroke-width="{}"{dash}/><text x="{}" y="{}">{}</text>"#,
+            r#"<line x1="{lx}" y1="{}" x2="{}" y2="{}" stroke="{}" stroke-width="{}"{dash}/>{}"#,
             ly - 4.0,
             lx + 14.0,
             ly - 4.0,
             l.color,
             l.width,
-            lx + 20.0,
-            ly,
-            esc(&l.label)
+            legend_text(lx + 20.0, &mut ly, &l.label)
         );
-        ly += 20.0;
     }
     let _ = writeln!(s, "</g>");
-    for (k, n) in c.notes.iter().enumerate() {
+    // Caption lines under the plot, wrapped to the page; smaller type where they would run
+    // off its bottom, cut (with an ellipsis) where even that is not enough.
+    let first = TOP + ph + 60.0;
+    let (size, lines) = notes_fitted(&c.notes, WIDTH - LEFT - 8.0, HEIGHT - 4.0 - first);
+    for (k, n) in lines.iter().enumerate() {
         let _ = writeln!(
             s,
-            r#"<text class="note" x="{LEFT}" y="{}" font-size="11">{}</text>"#,
-            TOP + ph + 60.0 + 14.0 * k as f64,
+            r#"<text class="note" x="{LEFT}" y="{:.2}" font-size="{size}">{}</text>"#,
+            first + 1.27 * size * k as f64,
             esc(n)
         );
     }
