@@ -132,11 +132,7 @@ pub fn write_figures(dir: &Path, capture_radius: f64) -> Result<Vec<FigureFile>>
     Ok(figs)
 }
 
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
+use dogfight_io::markup::escape;
 
 /// Writes DIR/index.html: the report (markdown rendered to HTML) and every figure, inline.
 pub fn write_index(dir: &Path, report_md: &str, figs: &[FigureFile]) -> Result<()> {

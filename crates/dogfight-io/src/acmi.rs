@@ -1,43 +1,59 @@
-//! Tacview ACMI 2.2 export of backward paths and engagements.
+//! Tacview ACMI 2.2 recordings (text) of backward paths and engagements.
 //!
-//! The recording is written with the `tacview` crate's writer (text ACMI, one line per
-//! record). The game's flat-earth frame is mapped onto the WGS 84 ellipsoid around a
-//! reference point: x points east, y north and z up (the right-handed frame the thesis's
-//! heading chi, measured from x towards y, lives in), feet become metres, and a
-//! configurable altitude offset lifts the engagement off the ground (the standard model
-//! has no altitude dependence, so the thesis's z = 0 is arbitrary). Over the few nautical
-//! miles of an engagement the local radii of curvature make the mapping accurate to well
-//! under a millimetre.
+//! **Format.** The file is the header `FileType=text/acmi/tacview`, `FileVersion=2.2`, the
+//! global properties (object 0: `DataSource`, `DataRecorder`, a fixed `ReferenceTime` so that
+//! the output is deterministic, `Title`, `ReferenceLongitude`, `ReferenceLatitude`), then
+//! frames `#t` in strictly increasing time, each with one line per aircraft
+//! `id,T=lon|lat|alt|roll|pitch|yaw,TAS=...` (ids in hexadecimal; `Type`, `Name`, `Pilot`,
+//! `Group`, `Coalition` and `Color` on an object's first line only) and a `Bookmark` event at
+//! each capture. Text values are escaped as the format requires ([`escape_text`]): a comma as
+//! `\,` (a bare comma would end the property), a backslash as `\\`, a line break as `\` and
+//! the break. The lines are written here rather than with the `tacview` crate, whose writer
+//! prints text as is, object ids in decimal and rounds yaw up to 360.
 //!
-//! Orientation: Tacview's yaw is clockwise from true north, so yaw = 90 deg - chi; pitch is
-//! the flight-path angle gamma; roll is minus the bank angle mu (a positive mu turns the
-//! aircraft towards +chi, i.e. to the left, Eq. 3-19, while Tacview's roll is positive to
-//! the right), with a negative C_L shown as flying inverted ([`AircraftFrame::bank`]). Models without a bank angle (the vectogram) are shown wings level.
+//! **Globe.** The game's flat-earth frame is a local east-north-up (ENU) frame: x east, y north
+//! and z up (the right-handed frame the thesis's heading chi, measured from x towards y, lives
+//! in), feet become metres, and its origin sits at the reference latitude and longitude,
+//! [`AcmiOptions::altitude_offset_ft`] above the WGS 84 ellipsoid (the standard model has no
+//! altitude dependence, so the thesis's z = 0 is arbitrary). Each position goes ENU -> ECEF
+//! -> WGS 84 latitude, longitude and height with the `map_3d` crate (closed-form inverse,
+//! You 2000; chosen over `nav-types`, which would bring in `nalgebra`, and `geo`, which has no
+//! ECEF): exact to rounding, so distances in the recording are the game's. Written to 1e-8 deg
+//! (about 1 mm) and 1 mm of height, the positions recovered from the file lie within 2 mm of
+//! the game's and the range at capture within 5 mm of R, over engagements of tens of
+//! kilometres (tested). The height is written as Tacview's altitude above sea level (the
+//! geoid's undulation is not modelled). A recording whose aircraft would be below sea level is
+//! refused, naming `acmi.altitude_offset`.
 //!
-//! Two limitations of the `tacview` crate (0.2) are worked around here: it prints object
-//! ids in decimal but the format (and its own parser) reads them as hexadecimal, so ids stay
-//! below 10; and it prints a multi-tag `Type` in hash-set order, so `Type` is written as one
-//! fixed string to keep the output deterministic. Frame times are rounded by the writer to
-//! 0.01 s; frames closer together than that are thinned so times strictly increase (each
-//! kept frame carries the exact state of its sample).
+//! **Orientation.** Tacview's yaw is clockwise from true north, so yaw = 90 deg - chi, in
+//! [0, 360); pitch is the flight-path angle gamma; roll is minus the bank angle mu (a positive
+//! mu turns the aircraft towards +chi, i.e. to the left, Eq. 3-19, while Tacview's roll is
+//! positive to the right), with a negative C_L shown as flying inverted
+//! ([`AircraftFrame::bank`]). Models without a bank angle (the vectogram) are shown wings
+//! level. The angles are taken in the origin's east-north-up frame; at a point d km from the
+//! origin the local north and vertical differ from it by under 0.01 deg per km (0.14 deg
+//! where a second engagement sits, 15 km east).
+//!
+//! **Sampling.** Frame times are rounded to 0.01 s; frames closer together than that are
+//! thinned so that times strictly increase (each kept frame carries the exact state of its
+//! sample). A backward path is best recorded densely, every [`SAMPLE_INTERVAL`] s, with
+//! [`backward_track`], rather than one frame per integrator step.
 
 use std::io::{self, Write};
 
 use dogfight_core::model::{Control, Flight, Model};
-use dogfight_core::solve::backward::BackwardSolution;
+use dogfight_core::solve::backward::{
+    self, BackwardOptions, BackwardProblem, BackwardSolution, Record,
+};
 use dogfight_core::solve::engage::EngageSolution;
 use dogfight_core::Player;
-use tacview::record::{Color, Coords, Event, EventKind, GlobalProperty, Property, Update};
-use tacview::Writer;
 use thiserror::Error;
 
 /// Feet to metres (exact, international foot).
 pub const METRES_PER_FOOT: f64 = 0.3048;
 
-/// WGS 84 semi-major axis, m.
-const WGS84_A: f64 = 6_378_137.0;
-/// WGS 84 first eccentricity squared.
-const WGS84_E2: f64 = 6.694_379_990_141_33e-3;
+/// Seconds between the frames of a backward path's recording (10 Hz).
+pub const SAMPLE_INTERVAL: f64 = 0.1;
 
 /// Where the flat-earth origin sits on the globe.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -46,7 +62,7 @@ pub struct AcmiOptions {
     pub latitude_deg: f64,
     /// Longitude of x = y = 0, degrees east.
     pub longitude_deg: f64,
-    /// Altitude of z = 0 above mean sea level, ft.
+    /// Height of z = 0 above the ellipsoid (taken as sea level), ft; 0 or more.
     pub altitude_offset_ft: f64,
 }
 
@@ -78,52 +94,85 @@ pub enum AcmiError {
     Empty,
 }
 
+/// A point on the WGS 84 ellipsoid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Geodetic {
+    /// Latitude, degrees north.
+    pub latitude_deg: f64,
+    /// Longitude, degrees east, in [-180, 180].
+    pub longitude_deg: f64,
+    /// Height above the ellipsoid, m.
+    pub height_m: f64,
+}
+
 impl AcmiOptions {
-    /// Checks the reference point: finite, |latitude| <= 85 deg (the flat-earth mapping
-    /// degenerates at the poles), |longitude| <= 180 deg.
+    /// Checks the reference point: finite, |latitude| <= 85 deg (the local frame is tied to
+    /// the meridian, which degenerates at the poles), |longitude| <= 180 deg, and an
+    /// altitude offset from 0 to 1e6 ft: a negative one would put the game's z = 0 (the
+    /// pursuer's altitude at capture) below sea level, underground.
     pub fn validate(&self) -> Result<(), AcmiError> {
-        let check = |field, v: f64, max: f64| {
+        let check = |field, v: f64, min: f64, max: f64| {
             if !v.is_finite() {
                 Err(AcmiError::InvalidField {
                     field,
                     reason: format!("{v} is not a finite number"),
                 })
-            } else if v.abs() > max {
+            } else if v < min || v > max {
                 Err(AcmiError::InvalidField {
                     field,
-                    reason: format!("{v} is outside [-{max}, {max}]"),
+                    reason: format!("{v} is outside [{min}, {max}]"),
                 })
             } else {
                 Ok(())
             }
         };
-        check("acmi.latitude", self.latitude_deg, 85.0)?;
-        check("acmi.longitude", self.longitude_deg, 180.0)?;
-        check("acmi.altitude_offset", self.altitude_offset_ft, 1.0e6)
+        check("acmi.latitude", self.latitude_deg, -85.0, 85.0)?;
+        check("acmi.longitude", self.longitude_deg, -180.0, 180.0)?;
+        check(
+            "acmi.altitude_offset",
+            self.altitude_offset_ft,
+            -1.0e6,
+            1.0e6,
+        )?;
+        if self.altitude_offset_ft < 0.0 {
+            return Err(AcmiError::InvalidField {
+                field: "acmi.altitude_offset",
+                reason: format!(
+                    "{} ft (--acmi-altitude) puts z = 0 below sea level, underground; give 0 \
+                     or more",
+                    self.altitude_offset_ft
+                ),
+            });
+        }
+        Ok(())
     }
 
-    /// Metres of northing and easting per degree of latitude and longitude at the reference
-    /// point (the meridional and prime-vertical radii of curvature of WGS 84).
-    fn metres_per_degree(&self) -> (f64, f64) {
-        let phi = self.latitude_deg.to_radians();
-        let w = 1.0 - WGS84_E2 * phi.sin().powi(2);
-        let meridional = WGS84_A * (1.0 - WGS84_E2) / (w * w.sqrt());
-        let prime_vertical = WGS84_A / w.sqrt();
-        (
-            meridional.to_radians(),
-            (prime_vertical * phi.cos()).to_radians(),
-        )
+    /// The WGS 84 latitude, longitude and height of a flat-earth position in ft (x east, y
+    /// north, z up from the origin [`Self::altitude_offset_ft`] above the ellipsoid).
+    pub fn to_geodetic(&self, pos: &[f64; 3]) -> Geodetic {
+        let [e, n, u] = pos.map(|c| c * METRES_PER_FOOT);
+        let (lat, lon, h) = map_3d::enu2geodetic(
+            e,
+            n,
+            u,
+            self.latitude_deg.to_radians(),
+            self.longitude_deg.to_radians(),
+            self.altitude_offset_ft * METRES_PER_FOOT,
+            map_3d::Ellipsoid::WGS84,
+        );
+        Geodetic {
+            latitude_deg: lat.to_degrees(),
+            longitude_deg: lon.to_degrees(),
+            height_m: h,
+        }
     }
 
-    /// (longitude, latitude) offsets from the reference, degrees, and altitude, m, of a
-    /// flat-earth position in ft.
+    /// (longitude, latitude) offsets from the reference point, degrees, and height, m, of a
+    /// flat-earth position in ft: what a recording's `T=` holds.
     pub fn geodetic(&self, pos: &[f64; 3]) -> (f64, f64, f64) {
-        let (m_per_deg_lat, m_per_deg_lon) = self.metres_per_degree();
-        (
-            pos[0] * METRES_PER_FOOT / m_per_deg_lon,
-            pos[1] * METRES_PER_FOOT / m_per_deg_lat,
-            (pos[2] + self.altitude_offset_ft) * METRES_PER_FOOT,
-        )
+        let g = self.to_geodetic(pos);
+        let dlon = (g.longitude_deg - self.longitude_deg + 180.0).rem_euclid(360.0) - 180.0;
+        (dlon, g.latitude_deg - self.latitude_deg, g.height_m)
     }
 }
 
@@ -186,7 +235,8 @@ impl Track {
     /// A backward path played forwards: time 0 is the start (t - t_f = -duration) and the
     /// capture comes at `duration`, when the path ended on the capture sphere. A path that
     /// stopped for another reason than completing the requested duration still begins at
-    /// its start; it ends at capture either way.
+    /// its start; it ends at capture either way. One frame per recorded sample: see
+    /// [`backward_track`] for a dense recording.
     pub fn from_backward<const N: usize, M: Model<N>>(
         model: &M,
         label: &str,
@@ -250,14 +300,40 @@ impl Track {
     }
 }
 
-/// The `tacview` writer rounds frame times to this.
+/// The recording of a backward problem's path, densely sampled: the problem solved once more
+/// with its samples every [`SAMPLE_INTERVAL`] s of dense output (or its own interval, where
+/// it records more densely), whatever it records for its CSV. The integrator takes the same
+/// steps either way; only the recorded points differ.
+pub fn backward_track<const N: usize, M: Model<N> + Clone>(
+    problem: &BackwardProblem<M, N>,
+    label: &str,
+) -> Result<Track, dogfight_core::Error> {
+    let dt = match problem.options().record {
+        Record::Every(dt) if dt < SAMPLE_INTERVAL => dt,
+        _ => SAMPLE_INTERVAL,
+    };
+    let dense = BackwardProblem::new(
+        problem.model().clone(),
+        *problem.terminal(),
+        problem.capture_radius(),
+        problem.duration(),
+        BackwardOptions {
+            record: Record::Every(dt),
+            ..*problem.options()
+        },
+    )?;
+    let sol = backward::solve(&dense);
+    Ok(Track::from_backward(dense.model(), label, &sol))
+}
+
+/// The resolution of frame times, s.
 const FRAME_RESOLUTION: f64 = 0.01;
 
 fn frame_key(t: f64) -> i64 {
     (t / FRAME_RESOLUTION).round() as i64
 }
 
-/// Object id of `who` in track `k` (1-based ids below 10; see the module docs).
+/// Object id of `who` in track `k` (1-based).
 fn object_id(track: usize, who: Player) -> u64 {
     (2 * track + who.index() + 1) as u64
 }
@@ -265,11 +341,50 @@ fn object_id(track: usize, who: Player) -> u64 {
 /// The most tracks one recording holds.
 pub const MAX_TRACKS: usize = 4;
 
+/// A text value escaped for ACMI 2.2: `\` as `\\`, `,` as `\,`, a line break (LF or CR LF)
+/// as `\` and LF; other control characters become spaces.
+pub fn escape_text(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 8);
+    for c in s.replace("\r\n", "\n").chars() {
+        match c {
+            '\\' => out.push_str("\\\\"),
+            ',' => out.push_str("\\,"),
+            '\n' => out.push_str("\\\n"),
+            c if c.is_control() => out.push(' '),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// `x` with at most `decimals` decimals, trailing zeros dropped, never "-0".
+fn num(x: f64, decimals: usize) -> String {
+    let s = format!("{x:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+/// An angle, degrees, rounded to hundredths and then wrapped into [lo, lo + 360).
+fn angle(deg: f64, lo: i64) -> String {
+    let h = (deg * 100.0).round() as i64;
+    let h = (h - 100 * lo).rem_euclid(36_000) + 100 * lo;
+    num(h as f64 / 100.0, 2)
+}
+
 /// Writes `tracks` as one ACMI 2.2 text recording. Several tracks share one clock (each
 /// starts at 0); `spacing_ft` moves track k by k x spacing east so their paths do not
-/// overlap in the viewer.
+/// overlap in the viewer. Refuses bad options, no frames, more than [`MAX_TRACKS`] tracks
+/// and an aircraft below sea level, before writing anything.
 pub fn write_acmi<W: Write>(
-    out: W,
+    mut out: W,
     tracks: &[Track],
     title: &str,
     spacing_ft: f64,
@@ -286,19 +401,51 @@ pub fn write_acmi<W: Write>(
             reason: format!("{} tracks, at most {MAX_TRACKS}", tracks.len()),
         }));
     }
-    let mut w = Writer::new(out)?;
-    w.write(GlobalProperty::DataSource(
-        "dogfight (AFIT 1971 pursuit-evasion game)".into(),
-    ))?;
-    w.write(GlobalProperty::DataRecorder(format!(
-        "dogfight {}",
-        env!("CARGO_PKG_VERSION")
-    )))?;
-    // A fixed reference time keeps the output deterministic.
-    w.write(GlobalProperty::ReferenceTime("1971-03-01T12:00:00Z".into()))?;
-    w.write(GlobalProperty::Title(title.into()))?;
-    w.write(GlobalProperty::ReferenceLongitude(opts.longitude_deg))?;
-    w.write(GlobalProperty::ReferenceLatitude(opts.latitude_deg))?;
+    let place = |k: usize, a: &AircraftFrame| {
+        let mut pos = a.flight.pos;
+        pos[0] += k as f64 * spacing_ft;
+        opts.geodetic(&pos)
+    };
+    // Every aircraft above sea level, or nothing is written.
+    for (k, track) in tracks.iter().enumerate() {
+        for f in &track.frames {
+            for who in Player::BOTH {
+                let a = &f.aircraft[who.index()];
+                let h = place(k, a).2;
+                if h < 0.0 {
+                    let need = opts.altitude_offset_ft - h / METRES_PER_FOOT;
+                    return Err(invalid(AcmiError::InvalidField {
+                        field: "acmi.altitude_offset",
+                        reason: format!(
+                            "{} ft (--acmi-altitude) puts the {} of {} {:.0} ft below sea \
+                             level at {:.2} s; give at least {:.0} ft",
+                            opts.altitude_offset_ft,
+                            who.name(),
+                            track.label,
+                            -h / METRES_PER_FOOT,
+                            f.t,
+                            need.ceil()
+                        ),
+                    }));
+                }
+            }
+        }
+    }
+
+    writeln!(out, "FileType=text/acmi/tacview")?;
+    writeln!(out, "FileVersion=2.2")?;
+    let global = |out: &mut W, name: &str, value: &str| writeln!(out, "0,{name}={value}");
+    global(
+        &mut out,
+        "DataSource",
+        &escape_text("dogfight (AFIT 1971 pursuit-evasion game)"),
+    )?;
+    let recorder = format!("dogfight {}", env!("CARGO_PKG_VERSION"));
+    global(&mut out, "DataRecorder", &escape_text(&recorder))?;
+    global(&mut out, "ReferenceTime", "1971-03-01T12:00:00Z")?;
+    global(&mut out, "Title", &escape_text(title))?;
+    global(&mut out, "ReferenceLongitude", &num(opts.longitude_deg, 8))?;
+    global(&mut out, "ReferenceLatitude", &num(opts.latitude_deg, 8))?;
 
     // Merge all tracks' frames onto one clock of 0.01 s keys, in order.
     let mut events: Vec<(i64, usize, usize)> = Vec::new(); // (key, track, frame index)
@@ -327,66 +474,80 @@ pub fn write_acmi<W: Write>(
     let mut current: Option<i64> = None;
     for (key, k, i) in events {
         if current != Some(key) {
-            w.write(tacview::record::Record::Frame(
-                key as f64 * FRAME_RESOLUTION,
-            ))?;
+            writeln!(out, "#{}", num(key as f64 * FRAME_RESOLUTION, 2))?;
             current = Some(key);
         }
         let track = &tracks[k];
         let frame = &track.frames[i];
         for who in Player::BOTH {
             let a = &frame.aircraft[who.index()];
-            let mut pos = a.flight.pos;
-            pos[0] += k as f64 * spacing_ft;
-            let (dlon, dlat, alt) = opts.geodetic(&pos);
-            let coords = Coords {
-                longitude: Some(dlon),
-                latitude: Some(dlat),
-                altitude: Some(alt),
-                roll: Some(a.bank.map_or(0.0, |mu| -mu.to_degrees())),
-                pitch: Some(a.flight.gamma.to_degrees()),
-                yaw: Some((90.0 - a.flight.chi.to_degrees()).rem_euclid(360.0)),
-                ..Coords::default()
-            };
-            let mut props = vec![
-                Property::T(coords),
-                Property::TAS(a.flight.speed * METRES_PER_FOOT),
-            ];
+            let (dlon, dlat, alt) = place(k, a);
+            write!(
+                out,
+                "{:x},T={}|{}|{}|{}|{}|{},TAS={}",
+                object_id(k, who),
+                num(dlon, 8),
+                num(dlat, 8),
+                num(alt, 3),
+                angle(a.bank.map_or(0.0, |mu| -mu.to_degrees()), -180),
+                num(a.flight.gamma.to_degrees(), 2),
+                angle(90.0 - a.flight.chi.to_degrees(), 0),
+                a.flight.speed * METRES_PER_FOOT
+            )?;
             if !announced[k] {
                 let role = match who {
                     Player::Pursuer => "Pursuer",
                     Player::Evader => "Evader",
                 };
-                props.extend([
-                    Property::Unknown("Type".into(), "Air+FixedWing".into()),
-                    Property::Name(format!("{} {role}", track.label)),
-                    Property::Pilot(track.pilots[who.index()].clone()),
-                    Property::Group(track.label.clone()),
-                    Property::Coalition(format!("{role}s")),
-                    Property::Color(match who {
-                        Player::Pursuer => Color::Red,
-                        Player::Evader => Color::Blue,
-                    }),
-                ]);
+                write!(
+                    out,
+                    ",Type=Air+FixedWing,Name={},Pilot={},Group={},Coalition={role}s,Color={}",
+                    escape_text(&format!("{} {role}", track.label)),
+                    escape_text(&track.pilots[who.index()]),
+                    escape_text(&track.label),
+                    crate::style::acmi_colour(who)
+                )?;
             }
-            w.write(Update {
-                id: object_id(k, who),
-                props,
-            })?;
+            writeln!(out)?;
         }
         announced[k] = true;
         if i == track.frames.len() - 1 {
             if let Some(tc) = track.capture_time {
-                w.write(Event {
-                    kind: EventKind::Bookmark,
-                    params: vec![
-                        format!("{:x}", object_id(k, Player::Pursuer)),
-                        format!("{:x}", object_id(k, Player::Evader)),
-                    ],
-                    text: Some(format!("{}: capture at {tc:.4} s", track.label)),
-                })?;
+                let text = format!("{}: capture at {tc:.4} s", track.label);
+                writeln!(
+                    out,
+                    "0,Event=Bookmark|{:x}|{:x}|{}",
+                    object_id(k, Player::Pursuer),
+                    object_id(k, Player::Evader),
+                    escape_text(&text)
+                )?;
             }
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn text_values_are_escaped() {
+        assert_eq!(escape_text(r"a,b\c"), r"a\,b\\c");
+        assert_eq!(escape_text("one\r\ntwo\nthree\t"), "one\\\ntwo\\\nthree ");
+    }
+
+    #[test]
+    fn angles_wrap_after_rounding() {
+        assert_eq!(angle(359.996, 0), "0");
+        assert_eq!(angle(360.0, 0), "0");
+        assert_eq!(angle(-0.001, 0), "0");
+        assert_eq!(angle(-0.01, 0), "359.99");
+        assert_eq!(angle(180.0, -180), "-180");
+        assert_eq!(angle(-180.004, -180), "-180");
+        assert_eq!(angle(90.125, 0), "90.13");
+        assert_eq!(num(-0.0000000001, 8), "0");
+        assert_eq!(num(2.5, 3), "2.5");
+        assert_eq!(num(10.0, 2), "10");
+    }
 }

@@ -1,10 +1,16 @@
-//! Tacview export: the recording parsed back (with the `tacview` crate's parser) and checked
-//! against the trajectory it came from; the geodetic mapping against independent series;
-//! orientation conventions against the direction of motion; determinism and bad settings.
+//! Tacview export: every recording checked against the ACMI 2.2 rules (`conformance`, written
+//! from the spec, not from the writer), parsed back (with the `tacview` crate's parser) and
+//! checked against the trajectory it came from; the geodetic mapping against an independent
+//! inverse (geodetic -> ECEF -> east-north-up); the range at capture recomputed from the
+//! recorded latitude, longitude and altitude; orientation conventions against the direction
+//! of motion; escaping, yaw range, dense backward sampling, determinism and bad settings.
+
+mod conformance;
 
 use std::collections::BTreeMap;
 
 use dogfight_core::game::THESIS_RUNS;
+use dogfight_core::model::Flight;
 use dogfight_core::model::{Standard, Vectogram};
 use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record};
 use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem};
@@ -12,7 +18,8 @@ use dogfight_core::strategy::pseudo::{Pseudo, Variant};
 use dogfight_core::strategy::vectogram::VectogramLaw;
 use dogfight_core::{GameParams, TerminalParams};
 use dogfight_io::acmi::{
-    write_acmi, AcmiError, AcmiOptions, Frame, Track, MAX_TRACKS, METRES_PER_FOOT,
+    backward_track, write_acmi, AcmiError, AcmiOptions, AircraftFrame, Frame, Track, MAX_TRACKS,
+    METRES_PER_FOOT, SAMPLE_INTERVAL,
 };
 use tacview::record::{Color, EventKind, GlobalProperty, Property, Record as Rec, Tag};
 
@@ -85,17 +92,22 @@ fn parse(bytes: &[u8]) -> Parsed {
     out
 }
 
-/// Inverse of the mapping, by independent series for the length of a degree on WGS 84
-/// (meridian: 111132.954 - 559.822 cos 2phi + 1.175 cos 4phi m; parallel: 111412.84 cos phi
-/// - 93.5 cos 3phi + 0.118 cos 5phi m), accurate to about a centimetre per degree.
+/// Inverse of the mapping, written independently of it: the recorded latitude, longitude and
+/// altitude to ECEF (closed form), then to east-north-up about the origin, in ft.
 fn flat_ft(o: &AcmiOptions, s: &Seen) -> [f64; 3] {
-    let phi = o.latitude_deg.to_radians();
-    let m_lat = 111_132.954 - 559.822 * (2.0 * phi).cos() + 1.175 * (4.0 * phi).cos();
-    let m_lon = 111_412.84 * phi.cos() - 93.5 * (3.0 * phi).cos() + 0.118 * (5.0 * phi).cos();
+    let p = conformance::ecef(s.lat, s.lon, s.alt);
+    let p0 = conformance::ecef(
+        o.latitude_deg,
+        o.longitude_deg,
+        o.altitude_offset_ft * METRES_PER_FOOT,
+    );
+    let d = [p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]];
+    let (sp, cp) = o.latitude_deg.to_radians().sin_cos();
+    let (sl, cl) = o.longitude_deg.to_radians().sin_cos();
     [
-        (s.lon - o.longitude_deg) * m_lon / METRES_PER_FOOT,
-        (s.lat - o.latitude_deg) * m_lat / METRES_PER_FOOT,
-        s.alt / METRES_PER_FOOT - o.altitude_offset_ft,
+        (-sl * d[0] + cl * d[1]) / METRES_PER_FOOT,
+        (-sp * cl * d[0] - sp * sl * d[1] + cp * d[2]) / METRES_PER_FOOT,
+        (cp * cl * d[0] + cp * sl * d[1] + sp * d[2]) / METRES_PER_FOOT,
     ]
 }
 
@@ -113,9 +125,18 @@ fn run1_backward(params: &GameParams, record: Record) -> (Standard, Track) {
     (model, track)
 }
 
+/// The recording of `tracks`, which must pass the conformance check.
 fn write(tracks: &[Track], o: &AcmiOptions) -> Vec<u8> {
+    write_titled(tracks, o, "test")
+}
+
+fn write_titled(tracks: &[Track], o: &AcmiOptions, title: &str) -> Vec<u8> {
     let mut buf = Vec::new();
-    write_acmi(&mut buf, tracks, "test", 50_000.0, o).expect("write");
+    write_acmi(&mut buf, tracks, title, 50_000.0, o).expect("write");
+    let text = std::str::from_utf8(&buf).expect("UTF-8");
+    if let Err(e) = conformance::check(text) {
+        panic!("not ACMI 2.2: {e}");
+    }
     buf
 }
 
@@ -438,4 +459,256 @@ fn bad_settings_are_named() {
     assert_eq!(track.frames.len(), 2);
     let parsed = parse(&write(std::slice::from_ref(&track), &o));
     assert_eq!(parsed.frames.len(), 2);
+}
+
+// ---------------------------------------------------------------------------------------
+// The format's rules, the globe mapping's accuracy, sampling, altitude
+
+#[test]
+fn the_conformance_checker_refuses_violations() {
+    conformance::assert_refuses_violations();
+}
+
+fn checked(bytes: &[u8]) -> conformance::Recording {
+    conformance::check(std::str::from_utf8(bytes).unwrap()).unwrap()
+}
+
+#[test]
+fn range_at_capture_recomputed_from_the_recording_is_r() {
+    // Runs 1-4 (standard model, 10 s, sampled every 0.1 s), at the default place and far
+    // from it, the second engagement 50,000 ft east: every recorded position, taken back
+    // through ECEF to the game's frame, is within 2 mm of the game's, and the range at
+    // capture from the recorded latitude, longitude and altitude is R = 1524 m within 5 mm
+    // (the module docs' claim).
+    let params = GameParams::default();
+    let r_m = params.capture_radius * METRES_PER_FOOT;
+    assert_eq!(r_m, 1524.0);
+    for o in [
+        AcmiOptions::default(),
+        AcmiOptions {
+            latitude_deg: -33.9,
+            longitude_deg: 179.95,
+            altitude_offset_ft: 40_000.0,
+        },
+    ] {
+        for run in 0..4 {
+            let t = TerminalParams::new(THESIS_RUNS[run]).terminal_state(params.capture_radius);
+            let model = Standard::new(&params);
+            let opts = BackwardOptions {
+                record: Record::Every(0.1),
+                ..Default::default()
+            };
+            let bp =
+                BackwardProblem::new(model.clone(), t, params.capture_radius, 10.0, opts).unwrap();
+            let sol = backward::solve(&bp);
+            let track = Track::from_backward(&model, "R", &sol);
+            let tracks = [track.clone(), track.clone()];
+            let rec = checked(&write(&tracks, &o));
+            assert_eq!(rec.frames.len(), track.frames.len(), "one frame per sample");
+            let mut worst: f64 = 0.0;
+            for (k, (_, ups)) in rec.frames.iter().enumerate() {
+                for up in ups {
+                    let (tr, who) = ((up.id as usize - 1) / 2, (up.id as usize - 1) % 2);
+                    let s = Seen {
+                        lon: up.t[0],
+                        lat: up.t[1],
+                        alt: up.t[2],
+                        ..Seen::default()
+                    };
+                    let got = flat_ft(&o, &s);
+                    let mut want = track.frames[k].aircraft[who].flight.pos;
+                    want[0] += tr as f64 * 50_000.0;
+                    let d = (0..3)
+                        .map(|i| (got[i] - want[i]).powi(2))
+                        .sum::<f64>()
+                        .sqrt();
+                    worst = worst.max(d * METRES_PER_FOOT);
+                }
+            }
+            assert!(worst < 0.002, "run {}: {worst} m off", run + 1);
+            let last = rec.frames.len() - 1;
+            for (p, e) in [(1, 2), (3, 4)] {
+                let d = conformance::distance(
+                    &rec.state_at(last, p).unwrap(),
+                    &rec.state_at(last, e).unwrap(),
+                );
+                assert!(
+                    (d - r_m).abs() < 0.005,
+                    "run {} at {o:?}: range at capture {d} m",
+                    run + 1
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn text_values_are_escaped_and_read_back() {
+    let params = GameParams::default();
+    let (_, mut track) = run1_backward(&params, Record::Every(0.5));
+    track.label = r"Run 1, a\b".into();
+    track.pilots[1] = "pseudo, bang".into();
+    let title = "dogfight: minimax path, S = [1200.0, 0.001, 0.1]\nsecond line";
+    let bytes = write_titled(std::slice::from_ref(&track), &AcmiOptions::default(), title);
+    let text = String::from_utf8(bytes.clone()).unwrap();
+    assert!(text.contains(r"0,Title=dogfight: minimax path\, S = [1200.0\, 0.001\, 0.1]\"));
+    let rec = checked(&bytes);
+    assert_eq!(rec.globals["Title"], title);
+    assert_eq!(rec.objects[&1]["Name"], r"Run 1, a\b Pursuer");
+    assert_eq!(rec.objects[&2]["Pilot"], "pseudo, bang");
+    assert_eq!(rec.events[0].text, r"Run 1, a\b: capture at 10.0000 s");
+    assert_eq!(rec.events[0].ids, vec![1, 2]);
+    // The pursuer is red and the evader blue, as in the figures.
+    assert_eq!(rec.objects[&1]["Color"], "Red");
+    assert_eq!(rec.objects[&2]["Color"], "Blue");
+}
+
+fn level(x: f64, chi_deg: f64) -> AircraftFrame {
+    AircraftFrame {
+        flight: Flight {
+            pos: [x, 0.0, 0.0],
+            speed: 1000.0,
+            gamma: 0.0,
+            chi: chi_deg.to_radians(),
+        },
+        bank: Some(0.0),
+    }
+}
+
+#[test]
+fn yaw_is_in_0_to_360() {
+    // Headings just either side of north (chi = 90 deg): yaw = 90 - chi is written in
+    // [0, 360), 0 rather than 360 where it rounds up.
+    let chis = [
+        90.0,
+        90.0001,
+        90.004,
+        90.006,
+        89.9999,
+        -270.0,
+        450.0,
+        90.0 - 1e-12,
+    ];
+    let frames: Vec<Frame> = chis
+        .iter()
+        .enumerate()
+        .map(|(k, &c)| Frame {
+            t: k as f64 * 0.1,
+            aircraft: [level(100.0 * k as f64, c), level(9000.0, c + 180.0)],
+        })
+        .collect();
+    let track = Track {
+        label: "N".into(),
+        pilots: ["a".into(), "b".into()],
+        frames,
+        capture_time: None,
+    };
+    let rec = checked(&write(
+        std::slice::from_ref(&track),
+        &AcmiOptions::default(),
+    ));
+    for (k, &c) in chis.iter().enumerate() {
+        let yaw = rec.frames[k].1[0].t[5];
+        assert!((0.0..360.0).contains(&yaw), "chi {c}: yaw {yaw}");
+        let want = (90.0 - c).rem_euclid(360.0);
+        let d = (yaw - want + 180.0).rem_euclid(360.0) - 180.0;
+        assert!(d.abs() <= 0.005 + 1e-9, "chi {c}: yaw {yaw}, want {want}");
+    }
+}
+
+#[test]
+fn negative_or_underground_altitudes_are_refused() {
+    let o = AcmiOptions {
+        altitude_offset_ft: -100.0,
+        ..AcmiOptions::default()
+    };
+    let e = o.validate().unwrap_err();
+    assert!(matches!(
+        e,
+        AcmiError::InvalidField {
+            field: "acmi.altitude_offset",
+            ..
+        }
+    ));
+    let msg = e.to_string();
+    assert!(
+        msg.contains("--acmi-altitude") && msg.contains("underground"),
+        "{msg}"
+    );
+    assert!(!msg.contains('\n'));
+    let sea = AcmiOptions {
+        altitude_offset_ft: 0.0,
+        ..AcmiOptions::default()
+    };
+    assert!(sea.validate().is_ok());
+    // A path that dives below z = -offset is refused whole, naming the setting and the
+    // least offset that would do.
+    let mut low = level(0.0, 0.0);
+    low.flight.pos[2] = -1000.0;
+    let track = Track {
+        label: "Low".into(),
+        pilots: ["a".into(), "b".into()],
+        frames: vec![Frame {
+            t: 0.0,
+            aircraft: [level(0.0, 0.0), low],
+        }],
+        capture_time: None,
+    };
+    let o = AcmiOptions {
+        altitude_offset_ft: 500.0,
+        ..AcmiOptions::default()
+    };
+    let mut buf = Vec::new();
+    let e = write_acmi(&mut buf, std::slice::from_ref(&track), "x", 0.0, &o).unwrap_err();
+    let msg = e.to_string();
+    assert!(msg.starts_with("acmi.altitude_offset: "), "{msg}");
+    assert!(
+        msg.contains("evader") && msg.contains("below sea level"),
+        "{msg}"
+    );
+    assert!(msg.contains("at least 1000 ft"), "{msg}");
+    assert!(buf.is_empty(), "nothing written");
+    let ok = AcmiOptions {
+        altitude_offset_ft: 1000.0,
+        ..AcmiOptions::default()
+    };
+    checked(&write(std::slice::from_ref(&track), &ok));
+}
+
+#[test]
+fn backward_paths_are_recorded_at_10_hz() {
+    // Run 3 with the vectogram model: its integrator takes a handful of steps over 10 s, so
+    // one frame per step is a coarse recording; `backward_track` samples it every 0.1 s, and
+    // its ends are the steps' ends.
+    let params = GameParams::default();
+    let r = params.capture_radius;
+    let t = TerminalParams::new(THESIS_RUNS[2]).terminal_state(r);
+    let model = Vectogram::from_terminal(&params, &t);
+    let opts = BackwardOptions {
+        record: Record::Steps,
+        ..Default::default()
+    };
+    let bp = BackwardProblem::new(model.clone(), t, r, 10.0, opts).unwrap();
+    let steps = Track::from_backward(&model, "V", &backward::solve(&bp));
+    let dense = backward_track(&bp, "V").unwrap();
+    assert!(steps.frames.len() < 20, "{} steps", steps.frames.len());
+    assert_eq!(dense.frames.len(), 101);
+    for w in dense.frames.windows(2) {
+        assert!((w[1].t - w[0].t - SAMPLE_INTERVAL).abs() < 1e-9);
+    }
+    for (a, b) in [
+        (&steps.frames[0], &dense.frames[0]),
+        (steps.frames.last().unwrap(), dense.frames.last().unwrap()),
+    ] {
+        for who in 0..2 {
+            let (p, q) = (a.aircraft[who].flight.pos, b.aircraft[who].flight.pos);
+            assert!((0..3).all(|i| (p[i] - q[i]).abs() < 1e-6), "{p:?} vs {q:?}");
+        }
+    }
+    let rec = checked(&write(
+        std::slice::from_ref(&dense),
+        &AcmiOptions::default(),
+    ));
+    assert_eq!(rec.frames.len(), 101);
+    assert_eq!(rec.events.len(), 1);
 }

@@ -276,8 +276,7 @@ impl Figure {
         if self.origin {
             let o = self.view.project([0.0; 3]);
             let f = self.view.project([0.0, 0.0, self.bounds.min[2]]);
-            let attrs =
-                format!(r#" stroke="{pursuer}" stroke-width="0.8" stroke-opacity="0.6""#);
+            let attrs = format!(r#" stroke="{pursuer}" stroke-width="0.8" stroke-opacity="0.6""#);
             let _ = writeln!(w, "{}", line("origin-drop pursuer", o, f, &attrs));
         }
         for s in &self.series {
@@ -343,16 +342,15 @@ impl Figure {
         if !widened.is_empty() {
             let names: Vec<&str> = widened.iter().map(|&i| ["X", "Y", "Z"][i]).collect();
             let pct = fmt_fixed(100.0 * MIN_RANGE_FRACTION, 0);
-            notes.push(("widened-note", format!("* {} AXIS ENDS WIDENED", names.join(", "))));
+            notes.push((
+                "widened-note",
+                format!("* {} AXIS ENDS WIDENED", names.join(", ")),
+            ));
             notes.push(("widened-note", format!("  TO {pct}% OF THE LONGEST AXIS")));
         }
         for (k, (class, text)) in notes.iter().enumerate() {
             let y = 24.0 + 16.0 * k as f64;
-            let _ = writeln!(
-                w,
-                "{}",
-                svg::text(class, x, y, r#" font-size="12""#, text)
-            );
+            let _ = writeln!(w, "{}", svg::text(class, x, y, r#" font-size="12""#, text));
         }
         let _ = writeln!(w, "</g>");
     }

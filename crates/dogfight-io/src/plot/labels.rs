@@ -232,7 +232,10 @@ mod tests {
         for l in &lines {
             assert!(text_width(l, size) <= 300.0, "{l}");
         }
-        assert_eq!(fit("short", 300.0, &[18.0, 12.0], 2), (18.0, vec!["short".into()]));
+        assert_eq!(
+            fit("short", 300.0, &[18.0, 12.0], 2),
+            (18.0, vec!["short".into()])
+        );
     }
 
     #[test]

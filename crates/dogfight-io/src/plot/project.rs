@@ -88,7 +88,13 @@ pub(crate) struct View {
 impl View {
     /// Seen from azimuth `az_deg` (in the x-y plane from +x toward +y) and elevation `el_deg`,
     /// the box's eight corners fitted, centred, into `fit` = (left, top, right, bottom), px.
-    pub(crate) fn new(bounds: &Bounds, axes: Axes, az_deg: f64, el_deg: f64, fit: [f64; 4]) -> View {
+    pub(crate) fn new(
+        bounds: &Bounds,
+        axes: Axes,
+        az_deg: f64,
+        el_deg: f64,
+        fit: [f64; 4],
+    ) -> View {
         let (sa, ca) = az_deg.to_radians().sin_cos();
         let (se, ce) = el_deg.to_radians().sin_cos();
         let right = [-sa, ca, 0.0];

@@ -129,9 +129,8 @@ fn legend_text(x: f64, ly: &mut f64, label: &str) -> String {
 /// 1.27 em) fit in `height` px; at 9 px, those that fit, the last ending in an ellipsis.
 fn notes_fitted(notes: &[String], width: f64, height: f64) -> (f64, Vec<String>) {
     let room = |size: f64| (height / (1.27 * size)).floor() as usize + 1;
-    let wrapped = |size: f64| -> Vec<String> {
-        notes.iter().flat_map(|n| wrap(n, size, width, 2)).collect()
-    };
+    let wrapped =
+        |size: f64| -> Vec<String> { notes.iter().flat_map(|n| wrap(n, size, width, 2)).collect() };
     for size in [11.0, 10.0] {
         let lines = wrapped(size);
         if lines.len() <= room(size) {
@@ -302,7 +301,11 @@ pub fn render_chart_svg(c: &Chart) -> String {
         } else {
             (x + 6.0, "start")
         };
-        let ty = if y - 6.0 - 11.0 < TOP { y + 16.0 } else { y - 6.0 };
+        let ty = if y - 6.0 - 11.0 < TOP {
+            y + 16.0
+        } else {
+            y - 6.0
+        };
         let _ = writeln!(
             s,
             r#"<g class="mark"><circle cx="{x:.2}" cy="{y:.2}" r="4" fill="{}"/><text x="{tx:.2}" y="{ty:.2}" font-size="11" text-anchor="{anchor}">{}</text></g>"#,

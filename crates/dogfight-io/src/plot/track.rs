@@ -177,4 +177,3 @@ pub fn ending(traj: &Trajectory, capture_radius: f64) -> Ending {
         _ => no,
     }
 }
-
