@@ -743,102 +743,77 @@ fn bad_csvs_are_named_errors() {
     assert_eq!(t.t(), &[-1.0, 0.0]);
 }
 
-// ---------------------------------------------------------------------------------------
-// PNG
-
-#[cfg(feature = "png")]
-struct Image {
-    width: u32,
-    height: u32,
-    rgba: Vec<u8>,
-}
-
-#[cfg(feature = "png")]
-fn decode(png_bytes: &[u8]) -> Image {
-    assert_eq!(&png_bytes[..8], b"\x89PNG\r\n\x1a\n");
-    let decoder = png::Decoder::new(png_bytes);
-    let mut reader = decoder.read_info().unwrap();
-    let mut buf = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    assert_eq!(info.color_type, png::ColorType::Rgba);
-    assert_eq!(info.bit_depth, png::BitDepth::Eight);
-    buf.truncate(info.buffer_size());
-    Image {
-        width: info.width,
-        height: info.height,
-        rgba: buf,
-    }
-}
-
-#[cfg(feature = "png")]
-impl Image {
-    fn count(&self, rows: std::ops::Range<u32>, f: impl Fn(&[u8]) -> bool) -> usize {
-        let w = self.width as usize;
-        rows.map(|y| {
-            let row = &self.rgba[y as usize * w * 4..(y as usize + 1) * w * 4];
-            row.chunks(4).filter(|p| f(p)).count()
-        })
-        .sum()
-    }
-}
-
-#[cfg(feature = "png")]
-fn dark(p: &[u8]) -> bool {
-    (u32::from(p[0]) + u32::from(p[1]) + u32::from(p[2])) < 3 * 110
-}
-
-#[cfg(feature = "png")]
-fn not_white(p: &[u8]) -> bool {
-    p[0] < 245 || p[1] < 245 || p[2] < 245
-}
-
-#[cfg(feature = "png")]
 #[test]
-fn png_has_the_size_the_colours_and_the_text() {
-    let traj = straight(CsvKind::Backward);
-    let svg = plot::render_svg(&traj, &PlotOptions::default());
-    let img = decode(&plot::render_png(&svg).unwrap());
-    assert_eq!((img.width, img.height), (960, 720));
-    let all = 0..img.height;
-    let total = (img.width * img.height) as usize;
-    let inked = img.count(all.clone(), not_white);
-    assert!(inked > total / 50, "only {inked} of {total} pixels drawn");
-    // Both aircraft's colours are there.
-    let blue = img.count(all.clone(), |p| {
-        p[2] > 150 && i32::from(p[2]) > i32::from(p[0]) + 60
-    });
-    let red = img.count(all.clone(), |p| {
-        p[0] > 150 && i32::from(p[0]) > i32::from(p[2]) + 60
-    });
-    assert!(blue > 300 && red > 300, "blue {blue}, red {red}");
-    // Text: the header band (XMAX ...) and the caption band are inked with dark glyphs.
-    let header = img.count(0..plot::figure::HEADER_HEIGHT, dark);
-    let caption = img.count(680..720, dark);
-    assert!(header > 400, "header band: {header} dark pixels");
-    assert!(caption > 150, "caption band: {caption} dark pixels");
-
-    // A blank page of the same size has none of that.
-    let blank = r##"<svg xmlns="http://www.w3.org/2000/svg" width="960" height="720"><rect width="960" height="720" fill="#ffffff"/></svg>"##;
-    let b = decode(&plot::render_png(blank).unwrap());
-    assert_eq!((b.width, b.height), (960, 720));
-    assert_eq!(b.count(0..720, not_white), 0);
-
-    // Scaled, and deterministic.
-    let big = decode(&plot::render_png_scaled(&svg, 2.0).unwrap());
-    assert_eq!((big.width, big.height), (1920, 1440));
+fn header_and_axis_ends_agree_or_the_figure_says_why() {
+    // Nothing widened: the axis ends print the header's numbers, and no note.
+    let straight_svg = plot::render_svg(&straight(CsvKind::Backward), &PlotOptions::default());
+    for (axis, tag) in [("x", "X"), ("y", "Y"), ("z", "Z")] {
+        for (end, ext) in [("min", "MIN"), ("max", "MAX")] {
+            let header = text_of(&straight_svg, &format!("extent {axis}{end}"));
+            let value = text_of(&straight_svg, &format!("axis-value {axis} {end}"));
+            assert_eq!(header, format!("{tag}{ext} {value}"));
+        }
+    }
+    assert!(!straight_svg.contains("widened-note"));
     assert_eq!(
-        plot::render_png(&svg).unwrap(),
-        plot::render_png(&svg).unwrap()
+        text_of(&straight_svg, "extent-note"),
+        "EXTENTS OF THE DATA, FT"
     );
-    assert!(plot::render_png("not svg").is_err());
-    assert!(plot::render_png_scaled(&svg, 0.0).is_err());
+    // A vertical climb: x and y widened to 20 % of z's 11,000 ft. Their ends are starred and
+    // the header says which axes and why; z's ends are still the header's.
+    let n = 51;
+    let t: Vec<f64> = (0..n).map(|k| k as f64 * 0.1).collect();
+    let p: Vec<[f64; 3]> = t.iter().map(|t| [0.0, 0.0, 1000.0 * t]).collect();
+    let e: Vec<[f64; 3]> = t.iter().map(|t| [0.0, 0.0, 6000.0 + 1000.0 * t]).collect();
+    let vertical = Trajectory::new(CsvKind::Simulate, t, p, e).unwrap();
+    let fig = Figure::new(&vertical, &PlotOptions::default());
+    assert_eq!(fig.widened_axes(), vec![0, 1]);
+    let svg = fig.to_svg();
+    assert_eq!(text_of(&svg, "axis-value x min"), "-1100.0*");
+    assert_eq!(text_of(&svg, "axis-value y max"), "1100.0*");
+    assert_eq!(text_of(&svg, "axis-value z max"), "11000.0");
+    assert!(svg.contains(">ZMAX 11000.0<"));
+    assert!(svg.contains(">* X, Y AXIS ENDS WIDENED<"));
+    assert!(svg.contains(">  TO 20% OF LONGEST AXIS<"));
+    // Units on every axis.
+    for axis in ["x", "y", "z"] {
+        assert!(text_of(&svg, &format!("axis-name {axis}")).ends_with(" (ft)"));
+    }
 }
 
-#[cfg(not(feature = "png"))]
 #[test]
-fn png_needs_the_feature() {
-    assert!(matches!(
-        plot::render_png("<svg/>"),
-        Err(PlotError::PngUnsupported)
-    ));
+fn the_pursuer_is_red_and_the_evader_blue_and_the_legend_says_so() {
+    let svg = plot::render_svg(&straight(CsvKind::Backward), &PlotOptions::default());
+    let stroke = |who: &str| attr_of(&svg, &format!("class=\"path {who}\""), "stroke").unwrap();
+    assert_eq!(stroke("pursuer"), dogfight_io::style::PURSUER);
+    assert_eq!(stroke("evader"), dogfight_io::style::EVADER);
+    // Red: red channel well above blue; blue the other way round.
+    let rgb = |c: &str| [1, 3, 5].map(|i| u8::from_str_radix(&c[i..i + 2], 16).unwrap());
+    let [r, _, b] = rgb(dogfight_io::style::PURSUER);
+    assert!(r > 150 && b < 80);
+    let [r, _, b] = rgb(dogfight_io::style::EVADER);
+    assert!(b > 150 && r < 80);
+    assert_eq!(text_of(&svg, "legend-colours"), "RED PURSUER, BLUE EVADER");
+    let rel = plot::render_svg(
+        &straight(CsvKind::Backward),
+        &PlotOptions {
+            space: Space::Relative,
+            ..Default::default()
+        },
+    );
+    assert_eq!(
+        attr_of(&rel, "class=\"origin pursuer\"", "fill").unwrap(),
+        dogfight_io::style::PURSUER
+    );
+    // Run colours are neither player's.
+    for c in dogfight_io::style::RUNS {
+        assert!(c != dogfight_io::style::PURSUER && c != dogfight_io::style::EVADER);
+    }
 }
+
+// ---------------------------------------------------------------------------------------
+// PNG (png_out/) and every text measured against the page (text_fit/)
+
+mod png_out;
+#[cfg(feature = "png")]
+mod text_fit;

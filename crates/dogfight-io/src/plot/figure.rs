@@ -346,7 +346,7 @@ impl Figure {
                 "widened-note",
                 format!("* {} AXIS ENDS WIDENED", names.join(", ")),
             ));
-            notes.push(("widened-note", format!("  TO {pct}% OF THE LONGEST AXIS")));
+            notes.push(("widened-note", format!("  TO {pct}% OF LONGEST AXIS")));
         }
         for (k, (class, text)) in notes.iter().enumerate() {
             let y = 24.0 + 16.0 * k as f64;
