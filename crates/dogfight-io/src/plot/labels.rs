@@ -71,6 +71,11 @@ pub fn fit(text: &str, max_px: f64, sizes: &[f64], max_lines: usize) -> (f64, Ve
     for &size in sizes {
         let lines = wrap(text, size, max_px, 0);
         if lines.len() <= max_lines {
+            let lines = if lines.len() > 1 {
+                balance(text, size, max_px, lines.len())
+            } else {
+                lines
+            };
             return (size, lines);
         }
     }
@@ -84,6 +89,43 @@ pub fn fit(text: &str, max_px: f64, sizes: &[f64], max_lines: usize) -> (f64, Ve
         *last = chars.into_iter().collect::<String>() + "\u{2026}";
     }
     (size, lines)
+}
+
+/// `text` in `n` lines no wider than `max_px`, broken where they read best: at the ends of
+/// sentences (". ") where whole sentences fit the lines, else at the spaces that make the
+/// longest line shortest.
+fn balance(text: &str, size: f64, max_px: f64, n: usize) -> Vec<String> {
+    let width = chars_per_line(size, max_px);
+    // Sentences packed greedily into lines.
+    let mut sentences: Vec<String> = text.split(". ").map(str::to_string).collect();
+    let last = sentences.len() - 1;
+    for s in &mut sentences[..last] {
+        s.push('.');
+    }
+    let mut lines: Vec<String> = Vec::new();
+    for s in sentences {
+        match lines.last_mut() {
+            Some(l) if l.chars().count() + 1 + s.chars().count() <= width => {
+                l.push(' ');
+                l.push_str(&s);
+            }
+            _ => lines.push(s),
+        }
+    }
+    if lines.len() <= n && lines.iter().all(|l| l.chars().count() <= width) {
+        return lines;
+    }
+    // The narrowest width that still takes n lines.
+    let (mut lo, mut hi) = (1, width);
+    while lo < hi {
+        let mid = (lo + hi) / 2;
+        if wrap(text, size, mid as f64 * ADVANCE_EM * size + 1e-9, 0).len() <= n {
+            hi = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    wrap(text, size, lo as f64 * ADVANCE_EM * size + 1e-9, 0)
 }
 
 /// A text's box on the page, px: (left, top, right, bottom).

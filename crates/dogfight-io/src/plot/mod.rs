@@ -2,7 +2,8 @@
 //! projected to 2-D, their ground tracks, lines from path to ground track every 0.4 s, each
 //! axis drawn between that coordinate's minimum and maximum with the values printed, a label
 //! block (space, model, S1..S7 or any `KEY = VALUE`), a legend, the start and capture points
-//! marked, and a caption such as "Capture takes 10.1 secs".
+//! marked, and a caption such as "Capture takes 10.1 secs". The pursuer is red and solid, the
+//! evader blue and dashed ([`crate::style`]), and the legend says so.
 //!
 //! - [`read_trajectory_csv`] reads the CSV of `dogfight backward --csv` (t <= 0 from capture,
 //!   costates, H) or `dogfight simulate --csv` (t >= 0 from the start, range, time-to-go),
@@ -11,21 +12,33 @@
 //! - [`render_svg`] lays the figure out ([`Figure`]) and writes it as SVG by hand:
 //!   deterministic (fixed number formatting, no timestamps), every element of the picture
 //!   tagged with a `class` (`path pursuer`, `drop evader`, `ground pursuer`, `start evader`,
-//!   `capture pursuer`, `origin pursuer`, `axis x`, ...) so that tests can check structure.
+//!   `capture pursuer`, `origin pursuer`, `axis x`, `caption`, ...) so that tests can check
+//!   structure.
 //! - [`render_png`] rasterises that SVG with `resvg` and a bundled font (DejaVu Sans Mono, from
 //!   the `dejavu` crate), so text renders the same on every machine whatever fonts it has.
 //!   It needs the `png` cargo feature (on by default).
+//! - [`appendix`] is the table of the thesis's Figs 3-30 (titles, captions, sources).
 //!
-//! Geometry (all in [`figure`]):
+//! **Text on the canvas.** Every text is measured in the font (monospaced: 1233/2048 em a
+//! glyph) and kept on the page: the caption is centred on one line of 18 px where it fits,
+//! else broken into two (at a sentence's end where it can), set smaller (down to 12 px) only
+//! if two lines of 18 px are not enough; lines of the label block wrap inside the panel, and a
+//! block too long for it ends "... N MORE LINES"; axis labels are kept off the panel and the
+//! page's edges. The tests lay every text out with resvg and the bundled font to check it.
+//!
+//! Geometry ([`figure`], with the projection and the interpolated tracks beside it):
 //! - **Projection**: orthographic, seen from azimuth `az` (measured in the x-y plane from +x
 //!   toward +y) and elevation `el` above that plane; defaults -60 and 25 degrees (the viewer
 //!   sits on the +x, -y side, a little above). z is up on the page.
 //! - **Box**: each coordinate from its minimum to its maximum over what is drawn. An axis whose
 //!   range is under 20 % of the largest (a path in a plane, or a vertical line) is widened
 //!   symmetrically to 20 % of it (and every range to at least 1 ft), so nothing divides by zero
-//!   and the figure keeps its depth. The header prints the data's XMAX..ZMIN; the axis ends
-//!   print the box's (the same unless widened). By default the three axes share one scale
-//!   ([`Axes::Equal`], shapes true); [`Axes::Fill`] stretches each axis to a cube instead.
+//!   and the figure keeps its depth. The header prints the data's XMAX..ZMIN (ft, as its note
+//!   says); the axis ends print the box's, which are the same numbers unless the axis was
+//!   widened: then its end values carry a star and the header names the widened axes and why
+//!   ([`Figure::widened_axes`]). Every axis is named with its unit, `X (ft)`. By default the
+//!   three axes share one scale ([`Axes::Equal`], shapes true); [`Axes::Fill`] stretches each
+//!   axis to a cube instead.
 //! - **Ground track**: each path's (x, y) at z = the box's minimum z (the floor of the
 //!   figure). The thesis's frame has z = 0 at the pursuer's terminal altitude with paths above
 //!   and below it, so z = 0 is no ground; the floor keeps every drop line pointing down.

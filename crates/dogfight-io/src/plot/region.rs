@@ -111,11 +111,11 @@ fn fmt_tick(v: f64) -> String {
     }
 }
 
-/// A legend entry's text at (`x`, `ly`), wrapped to the page's right edge; moves `ly` past
-/// it.
+/// A legend entry's text at (`x`, `ly`), wrapped to the page's right edge in up to three
+/// balanced lines; moves `ly` past it.
 fn legend_text(x: f64, ly: &mut f64, label: &str) -> String {
     let mut out = String::new();
-    for (k, l) in wrap(label, 12.0, WIDTH - 4.0 - x, 1).iter().enumerate() {
+    for (k, l) in fit(label, WIDTH - 4.0 - x, &[12.0], 3).1.iter().enumerate() {
         if k > 0 {
             *ly += 14.0;
         }
