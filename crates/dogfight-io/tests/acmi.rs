@@ -491,8 +491,8 @@ fn range_at_capture_recomputed_from_the_recording_is_r() {
             altitude_offset_ft: 40_000.0,
         },
     ] {
-        for run in 0..4 {
-            let t = TerminalParams::new(THESIS_RUNS[run]).terminal_state(params.capture_radius);
+        for (run, s) in THESIS_RUNS.iter().enumerate() {
+            let t = TerminalParams::new(*s).terminal_state(params.capture_radius);
             let model = Standard::new(&params);
             let opts = BackwardOptions {
                 record: Record::Every(0.1),

@@ -3,7 +3,7 @@
 //! The page is 960 x 720 px: a header band with XMAX..ZMIN (y < 64), the plot on the left,
 //! the label block and legend in a panel on the right, the caption at the bottom (wrapped to
 //! two lines, or set smaller, where it is too long for one). Every text element is measured
-//! in the figures' font ([`super::labels`]) and kept on the page. The module docs of
+//! in the figures' font and kept on the page. The module docs of
 //! [`crate::plot`] say how the geometry is chosen.
 
 use std::fmt::Write as _;
