@@ -20,8 +20,8 @@
 //! You 2000; chosen over `nav-types`, which would bring in `nalgebra`, and `geo`, which has no
 //! ECEF): exact to rounding, so distances in the recording are the game's. Written to 1e-8 deg
 //! (about 1 mm) and 1 mm of height, the positions recovered from the file lie within 2 mm of
-//! the game's and the range at capture within 5 mm of R, over engagements of tens of
-//! kilometres (tested). The height is written as Tacview's altitude above sea level (the
+//! the game's and the range at capture within 5 mm of R, within 20 km of the origin
+//! (tested). The height is written as Tacview's altitude above sea level (the
 //! geoid's undulation is not modelled). A recording whose aircraft would be below sea level is
 //! refused, naming `acmi.altitude_offset`.
 //!

@@ -596,7 +596,7 @@ impl Figure {
         let _ = writeln!(
             w,
             "{}",
-            svg::text("legend-colours", x, y, "", "RED PURSUER, BLUE EVADER")
+            svg::text("legend-colours", x, y, "", &colours_line())
         );
         y += 22.0;
         let (lx0, lx1, tx) = (x, x + 40.0, x + 50.0);
@@ -704,6 +704,16 @@ impl std::fmt::Debug for Figure {
             .field("bounds", &self.bounds)
             .finish_non_exhaustive()
     }
+}
+
+/// The legend's line naming the colours: "RED PURSUER, BLUE EVADER".
+fn colours_line() -> String {
+    let name = |who: Who| crate::style::colour_name(who.player()).to_uppercase();
+    format!(
+        "{} PURSUER, {} EVADER",
+        name(Who::Pursuer),
+        name(Who::Evader)
+    )
 }
 
 fn initial(who: Who) -> &'static str {
