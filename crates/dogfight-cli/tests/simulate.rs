@@ -252,31 +252,29 @@ fn reproduce_writes_report_and_results() {
         acmi.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
+    // The report's content is tested on the study values (dogfight-io tests/report.rs,
+    // dogfight-core tests/study); here the files and their fields.
     let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
-    for needle in [
-        "46.89",
-        "48.04 -> 6.83",
-        "1.11 -> 104.20",
-        "5014 ft",
-        "dt = 0.2",
-        "C_Lmax = 0.77",
-    ] {
-        assert!(report.contains(needle), "report lacks {needle}");
-    }
+    assert!(report.starts_with("# Chapter VII reproduced"));
+    // stdout: a short summary, not the report
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.lines().count() < 20 && out.contains("Run 4"), "{out}");
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("results.json")).unwrap())
             .unwrap();
     let runs = v["runs"].as_array().unwrap();
     assert_eq!(runs.len(), 4);
-    // Runs 1 and 4: within 0.1 s of the thesis's Values (10.0, 10.1).
-    for (i, value) in [(0usize, 10.0), (3, 10.1)] {
-        let tc = runs[i]["forward"][0]["capture_time"].as_f64().unwrap();
-        assert!((tc - value).abs() < 0.1, "run {}: {tc}", i + 1);
+    for run in runs {
+        assert_eq!(run["forward"].as_array().unwrap().len(), 3);
+        assert!(run["open_loop_evader_cl_start"].is_f64());
     }
-    // The open-loop evader's C_L at the start of Run 2 is saturated at C_Lmax = 0.75 (the
-    // basis of the inferred C_Lmax).
-    let cl = runs[1]["open_loop_evader_cl_start"].as_f64().unwrap();
-    assert!((cl.abs() - 0.75).abs() < 1e-12, "{cl}");
+    let o: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("optimal.json")).unwrap())
+            .unwrap();
+    assert_eq!(o["runs"].as_array().unwrap().len(), 4);
+    assert_eq!(o["random"]["starts"], 300);
+    assert!(dir.path().join("kind/case1/classification.csv").exists());
+    assert!(dir.path().join("kind/runs_overlay.svg").exists());
     assert!(dir.path().join("forward/run3_pseudo.csv").exists());
     assert!(dir.path().join("backward/run2_vectogram.csv").exists());
     // Every figure of Appendix C (Figs 3-30), as SVG and PNG, named after the thesis's figure,

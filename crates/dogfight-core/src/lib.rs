@@ -19,6 +19,7 @@ pub mod quartic;
 pub mod rng;
 pub mod solve;
 pub mod strategy;
+pub mod study;
 pub mod sweep;
 
 pub use error::Error;

@@ -19,8 +19,11 @@ pub const MAX_ATTEMPTS: u32 = 1000;
 /// part at all.
 pub const TRIAL_DRAWS: u64 = 20_000;
 
-/// A closed interval [lo, hi] for each of S1..S7 (ft/s and rad, as [`TerminalParams`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A closed interval [lo, hi] for each of S1..S7 (ft/s and rad, as [`TerminalParams`]): the
+/// one random terminal-parameter design, with named presets for sweeps
+/// ([`TerminalRanges::sweep_default`], also `Default`) and for the random-start study
+/// ([`TerminalRanges::study_default`]).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct TerminalRanges {
     /// Lower ends, S1..S7.
     pub lo: [f64; 7],
@@ -29,20 +32,37 @@ pub struct TerminalRanges {
 }
 
 impl Default for TerminalRanges {
-    /// The documented default region, around the thesis's Runs 1-4 (all four lie inside):
-    /// speeds 700..1400 ft/s (S1, S5), flight-path angles +-0.3 rad (S2, S6), the evader
-    /// within +-0.3 rad of elevation (S3) and +-0.5 rad of azimuth (S4) ahead of the pursuer,
-    /// and its heading within +-0.5 rad of the pursuer's (S7): tail chases and crossing
-    /// geometries, of which those closing at t_f form the usable part.
+    /// [`TerminalRanges::sweep_default`].
     fn default() -> Self {
+        TerminalRanges::sweep_default()
+    }
+}
+
+impl TerminalRanges {
+    /// The documented default region of sweeps, around the thesis's Runs 1-4 (all four lie
+    /// inside): speeds 700..1400 ft/s (S1, S5), flight-path angles +-0.3 rad (S2, S6), the
+    /// evader within +-0.3 rad of elevation (S3) and +-0.5 rad of azimuth (S4) ahead of the
+    /// pursuer, and its heading within +-0.5 rad of the pursuer's (S7): tail chases and
+    /// crossing geometries, of which those closing at t_f form the usable part.
+    pub fn sweep_default() -> Self {
         TerminalRanges {
             lo: [700.0, -0.3, -0.3, -0.5, 700.0, -0.3, -0.5],
             hi: [1400.0, 0.3, 0.3, 0.5, 1400.0, 0.3, 0.5],
         }
     }
-}
 
-impl TerminalRanges {
+    /// The region of the random-start study of the boundary-value solver
+    /// ([`crate::study::random_starts`]): S1 in [700, 1300] ft/s, S2, S3, S6 in [-0.3, 0.3]
+    /// rad, S4 in [-0.8, 0.8] rad, S5 in [600, 1200] ft/s, S7 in [-0.8, 0.8] rad (the
+    /// evader heading away from the pursuer's terminal heading by at most 46 degrees, as in
+    /// all four thesis runs).
+    pub fn study_default() -> Self {
+        TerminalRanges {
+            lo: [700.0, -0.3, -0.3, -0.8, 600.0, -0.3, -0.8],
+            hi: [1300.0, 0.3, 0.3, 0.8, 1200.0, 0.3, 0.8],
+        }
+    }
+
     /// Checks every interval (finite ends, lo <= hi, positive speeds, flight-path angles
     /// inside (-90, 90) deg) and that the region reaches the usable part: at least one of
     /// [`TRIAL_DRAWS`] seeded draws is a closing terminal state. Errors name the field, e.g.
@@ -94,7 +114,8 @@ impl TerminalRanges {
         ))
     }
 
-    fn draw(&self, rng: &mut Rng) -> TerminalParams {
+    /// S1..S7 uniform over the ranges, drawn in that order from `rng`.
+    pub fn draw(&self, rng: &mut Rng) -> TerminalParams {
         let mut s = [0.0; 7];
         for (i, v) in s.iter_mut().enumerate() {
             *v = rng::uniform(rng, self.lo[i], self.hi[i]);

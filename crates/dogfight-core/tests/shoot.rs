@@ -374,62 +374,6 @@ fn optimal_vs_optimal_captures_at_the_solved_time() {
     }
 }
 
-#[test]
-fn random_starts_are_solved_with_the_right_duration() {
-    use dogfight_core::solve::shoot::study::{draw, solve_case, StartRange};
-    use rayon::prelude::*;
-    let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
-    // The reproduction report's draw (dogfight-cli solve_cmd.rs: RANDOM_STARTS starts,
-    // RANDOM_SEED): the shares it reports are the ones asserted here.
-    let d = draw(&model(), 5000.0, &StartRange::default(), 300, 1971);
-    assert_eq!(d.cases.len(), 300);
-    let results: Vec<_> = d
-        .cases
-        .par_iter()
-        .map(|c| solve_case(&shooter, c))
-        .collect();
-    let mut right = 0;
-    let mut regular = 0;
-    let mut listed = 0;
-    for (i, (c, r)) in d.cases.iter().zip(&results).enumerate() {
-        listed += usize::from(r.listed);
-        if r.drawn_folds == Some(0) {
-            regular += 1;
-            right += usize::from(r.right);
-        }
-        if !r.right {
-            eprintln!(
-                "case {i}: T {:.3} folds {:?} listed {} ({:?} extremals) {:.3} s {:?}",
-                c.duration,
-                r.drawn_folds,
-                r.listed,
-                r.all_count,
-                r.seconds,
-                r.result
-                    .as_ref()
-                    .map(|e| (e.duration, e.folds, e.method))
-                    .map_err(|e| e.reason())
-            );
-        }
-    }
-    eprintln!(
-        "rejected {}; right {right} of {regular} fold-free; drawn extremal listed by solve_all \
-         {listed} of {}",
-        d.rejected,
-        d.cases.len()
-    );
-    assert!(
-        right as f64 >= 0.95 * regular as f64,
-        "{right} of {regular}"
-    );
-    // The drawn extremal (S and T within 1e-6), fold or no fold, is found.
-    assert!(
-        listed as f64 >= 0.95 * d.cases.len() as f64,
-        "{listed} of {}",
-        d.cases.len()
-    );
-}
-
 /// The pursuer's start after `duration` s of backward flight from the reply family's
 /// terminal state (solve/shoot/jacobi.rs) at parameters `a` = (V, gamma, chi, theta, phi,
 /// delta), built independently: the opponent's terminal flight extrapolated to first order

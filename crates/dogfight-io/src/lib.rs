@@ -1,12 +1,15 @@
 //! dogfight-io: the edge of the toolkit. Scenario files are parsed strictly and validated into
 //! the typed values of `dogfight-core` before any work starts; results are written as CSV and
-//! JSON. Nothing numeric lives here.
+//! JSON; the studies of `dogfight_core::study` are rendered as Markdown, HTML and figures
+//! ([`report`]). Nothing numeric lives here.
 
 pub mod acmi;
 pub mod initial;
 pub mod output;
 pub mod plot;
+pub mod report;
 pub mod scenario;
 pub mod sweep;
+pub mod trajectory;
 
 pub use scenario::{BackwardScenario, Scenario, ScenarioError};

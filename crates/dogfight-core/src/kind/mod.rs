@@ -45,7 +45,9 @@
 pub mod barrier;
 pub mod escape;
 pub mod level_set;
+pub mod path;
 pub mod play;
+pub mod verify;
 
 use crate::error::{finite, positive, Error};
 use crate::geom::dot;

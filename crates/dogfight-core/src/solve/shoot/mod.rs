@@ -59,7 +59,6 @@
 pub mod ad;
 pub mod dual;
 pub mod jacobi;
-pub mod study;
 
 use std::time::{Duration, Instant};
 
