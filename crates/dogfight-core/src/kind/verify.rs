@@ -150,17 +150,6 @@ pub fn verify(
     }
 }
 
-/// The level-set grid of [`level_set_check`]: nodes per axis, time step and horizon.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct LevelSetGrid {
-    /// Nodes (rho, v_r, v_t).
-    pub nodes: [usize; 3],
-    /// Time step, s.
-    pub dt: f64,
-    /// Horizon, s.
-    pub horizon: f64,
-}
-
 /// The time step of [`level_set_check`], s.
 pub const LEVEL_SET_DT: f64 = 0.1;
 /// The horizon of [`level_set_check`], s.
