@@ -46,8 +46,8 @@ fn extremals_folds_and_conjugate_points_of_the_runs() {
         assert_eq!(run.fallbacks[0], 0);
         // the thesis extremal is the run's S1..S7 with T = 10 s
         if let Some(l) = run.thesis() {
-            for k in 0..7 {
-                assert!((l.extremal.terminal[k] - THESIS_RUNS[run.run - 1][k]).abs() < 1e-6);
+            for (a, b) in l.extremal.terminal.iter().zip(THESIS_RUNS[run.run - 1]) {
+                assert!((a - b).abs() < 1e-6);
             }
             assert!((l.extremal.duration - 10.0).abs() < 1e-6);
         }

@@ -54,7 +54,7 @@ footer { margin-top: 3em; color: #555; font-size: 0.9rem; }
 ";
 
 fn picture_html(out: &mut String, p: &Picture) {
-    let _ = write!(out, "<figure id=\"{}\">\n", escape(&p.id));
+    let _ = writeln!(out, "<figure id=\"{}\">", escape(&p.id));
     if p.inline {
         let svg = p.svg.trim_start();
         // Without its XML declaration, so that it can stand inside the page.
@@ -93,7 +93,9 @@ fn section_html(out: &mut String, s: &Section, depth: usize) {
         match b {
             Block::Text(t) => out.push_str(&markdown_to_html(t)),
             Block::Pictures(ps) => {
-                let gallery = ps.len() > 1;
+                // Charts side by side; the Appendix C figures (inline) one per row, at a
+                // size where their labels read.
+                let gallery = ps.len() > 1 && ps.iter().all(|p| !p.inline);
                 if gallery {
                     out.push_str("<div class=\"gallery\">\n");
                 }
