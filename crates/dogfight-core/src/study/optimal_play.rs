@@ -281,6 +281,8 @@ impl RunPlay {
 pub struct OptimalPlay {
     /// Update interval of the plays, s.
     pub dt: f64,
+    /// The thesis's duration of the runs, s ([`THESIS_DURATION`]).
+    pub thesis_duration: f64,
     /// How the saddle point is chosen.
     pub saddle_rule: &'static str,
     /// Runs 1-4.
@@ -407,6 +409,7 @@ pub fn run(shooter: &Shooter, capture_radius: f64, starts: &[[[f64; 6]; 2]]) -> 
     let runs = map(&idx, |&i| run_one(shooter, capture_radius, i, &starts[i]));
     OptimalPlay {
         dt: DT,
+        thesis_duration: THESIS_DURATION,
         saddle_rule: SADDLE_RULE,
         fallbacks: core::array::from_fn(|k| runs.iter().map(|r| r.fallbacks[k]).sum()),
         runs,

@@ -311,6 +311,10 @@ pub struct PlaySummary {
 pub struct RandomStarts {
     /// The design.
     pub design: StartDesign,
+    /// [`RESIDUAL_TOL`].
+    pub residual_tol: f64,
+    /// [`SAME_TOL`].
+    pub same_tol: f64,
     /// Seed.
     pub seed: u64,
     /// Starts drawn.
@@ -438,6 +442,8 @@ pub fn run(shooter: &Shooter, capture_radius: f64, config: &Config) -> RandomSta
     let plays = summarise_plays(&chosen, &played, config.play_dt);
     RandomStarts {
         design: config.design,
+        residual_tol: RESIDUAL_TOL,
+        same_tol: SAME_TOL,
         seed: config.seed,
         starts: n,
         rejected: drawn.rejected,

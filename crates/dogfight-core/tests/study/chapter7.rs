@@ -135,3 +135,13 @@ fn time_to_go_jumps_are_the_thesis_events() {
         }
     }
 }
+
+#[test]
+fn the_value_does_not_depend_on_the_thread_count() {
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| chapter7::run(&GameParams::default()).unwrap());
+    assert_eq!(&one, study());
+}

@@ -101,11 +101,12 @@ pub fn parameters(ch7: &Chapter7) -> Section {
 /// The pseudo-law capture times beside the thesis's.
 pub fn capture_times(ch7: &Chapter7) -> Section {
     let mut s = Section::new("Capture times with the pseudo-optimal law (Ch. VII)");
-    s.text(
+    s.text(format!(
         "Both aircraft fly the Ch. VII pseudo-optimal feedback law from the standard model's \
-         start 10 s before capture. These are capture times under a feedback law, not the \
+         start {} s before capture. These are capture times under a feedback law, not the \
          game's Value (the Value is the optimal-vs-optimal time; see Optimal play).",
-    );
+        ch7.settings.duration
+    ));
     let mut t = Table::new([
         "run",
         "thesis",

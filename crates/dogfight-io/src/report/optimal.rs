@@ -71,7 +71,7 @@ pub fn section(play: &OptimalPlay, random: &RandomStarts) -> Section {
     ));
     let mut t = Table::new([
         "run",
-        "S1..S7 solved from the 10 s start",
+        &format!("S1..S7 solved from the {} s start", play.thesis_duration),
         "T, s",
         "folds",
         "conjugate points P, E",
@@ -135,9 +135,10 @@ pub fn section(play: &OptimalPlay, random: &RandomStarts) -> Section {
          extremal), {} in optimal vs pseudo.",
         play.dt, play.fallbacks[0], play.fallbacks[1], play.fallbacks[2]
     ));
-    let mut list = String::from(
-        "Every extremal the full search finds through the 10 s starts (folds of the field of \
+    let mut list = format!(
+        "Every extremal the full search finds through the {} s starts (folds of the field of \
          extremals, conjugate points of the pursuer and the evader):\n\n",
+        play.thesis_duration
     );
     for r in &play.runs {
         let items: Vec<String> = r.extremals.iter().map(listing).collect();
@@ -161,8 +162,9 @@ fn reading(play: &OptimalPlay) -> String {
     if !answered.is_empty() {
         let _ = write!(
             out,
-            "{}: the cold solve recovers the thesis's S1..S7 and T = 10 s.",
-            runs(&answered)
+            "{}: the cold solve recovers the thesis's S1..S7 and T = {} s.",
+            runs(&answered),
+            play.thesis_duration
         );
     }
     for r in play
@@ -267,15 +269,18 @@ fn random_section(r: &RandomStarts) -> Section {
     let mut items = String::new();
     let _ = writeln!(
         items,
-        "- solved to residual <= 1e-8 with the drawn T (within 1e-6 s): **{} of {n} ({:.1} \
+        "- solved to residual <= {:e} with the drawn T (within {:e} s): **{} of {n} ({:.1} \
          %)**;",
+        r.residual_tol,
+        r.same_tol,
         r.right,
         share(r.right, n)
     );
     let _ = writeln!(
         items,
-        "- the drawn extremal (S1..S7 and T within 1e-6) is the cold solve's answer or among \
+        "- the drawn extremal (S1..S7 and T within {:e}) is the cold solve's answer or among \
          the extremals of the full search: **{} of {n} ({:.1} %)**;",
+        r.same_tol,
         r.listed,
         share(r.listed, n)
     );
@@ -369,8 +374,9 @@ pub fn summary(play: &OptimalPlay, random: &RandomStarts) -> String {
     let _ = write!(
         out,
         "- **Optimal play**: the boundary-value solver recovers the thesis's extremal (S1..S7, \
-         T = 10 s) from the 10 s starts of {}",
-        runs(&answered)
+         T = {t} s) from the {t} s starts of {}",
+        runs(&answered),
+        t = play.thesis_duration
     );
     if !others.is_empty() {
         let _ = write!(out, "; {}", and_list(&others));

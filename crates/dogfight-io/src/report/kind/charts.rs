@@ -15,6 +15,8 @@ pub const MAX_SURFACE_CURVES: usize = 6;
 const CURVE_COLORS: [&str; 6] = [
     "#1f5fbf", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085",
 ];
+/// The gap chart's upper end, ft/s (the surface's v_t grows without bound as rho -> R).
+const GAP_CLIP: f64 = 1500.0;
 /// Colours of Runs 2 and 3 on the overlay.
 const RUN_COLORS: [&str; 2] = ["#1f5fbf", "#c0392b"];
 const V_R_LABEL: &str = "v_r = r^.v, ft/s (closing < 0)";
@@ -266,14 +268,14 @@ pub fn gap_chart(runs: &[OverlayRun]) -> Chart {
         width: 1.0,
     });
     // the surface's v_t grows without bound as rho -> R: clip
-    let g1 = g1.min(1500.0).max(g0 + 1.0);
+    let g1 = g1.min(GAP_CLIP).max(g0 + 1.0);
     let pad = 0.1 * (g1 - g0);
     chart.x_range = (0.0, t1);
     chart.y_range = (g0 - pad, g1 + pad);
     chart.notes = vec![
         "Positive: below the surface (D > 0: three valid roots, the Value the first;".into(),
         "D <= 0: captured). A sign change is a jump of the time-to-go. Gaps: no surface at".into(),
-        "that (rho, v_r). Clipped at 1500 ft/s (the surface's v_t grows without bound as rho -> R).".into(),
+        format!("that (rho, v_r). Clipped at {GAP_CLIP} ft/s (the surface's v_t grows without bound as rho -> R)."),
     ];
     chart
 }
