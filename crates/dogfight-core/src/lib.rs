@@ -20,6 +20,7 @@ pub mod registry;
 pub mod rng;
 pub mod solve;
 pub mod strategy;
+pub mod study;
 pub mod sweep;
 
 pub use error::Error;
