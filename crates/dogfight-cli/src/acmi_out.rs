@@ -1,19 +1,19 @@
 //! `--acmi FILE` and its reference-point flags, shared by `backward`, `simulate` and
-//! `reproduce`.
+//! `reproduce`. The reference point is validated with the job (`dogfight_io::AcmiOverrides`);
+//! [`write_acmi`] writes the recording.
 
-use std::fs::File;
-use std::io::{BufWriter, Write};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
 use dogfight_io::acmi::{self, AcmiOptions, Track};
+use dogfight_io::AcmiOverrides;
 
-use crate::usage;
+use crate::cmd::write_file;
+use crate::error::{usage, Result};
 
 /// East-west spacing of several engagements in one recording, ft (about 15 km).
 pub const TRACK_SPACING_FT: f64 = 50_000.0;
 
-#[derive(clap::Args, Debug, Clone)]
+#[derive(clap::Args, Debug, Clone, Default)]
 pub struct AcmiArgs {
     /// Write a Tacview ACMI 2.2 recording (text) of the flight.
     #[arg(long, value_name = "FILE")]
@@ -31,38 +31,34 @@ pub struct AcmiArgs {
 }
 
 impl AcmiArgs {
-    /// The reference point, validated (bad values are usage errors, raised before any work).
-    pub fn options(&self) -> Result<AcmiOptions> {
-        let d = AcmiOptions::default();
-        let o = AcmiOptions {
-            latitude_deg: self.acmi_latitude.unwrap_or(d.latitude_deg),
-            longitude_deg: self.acmi_longitude.unwrap_or(d.longitude_deg),
-            altitude_offset_ft: self.acmi_altitude.unwrap_or(d.altitude_offset_ft),
-        };
-        o.validate().map_err(usage)?;
-        if self.acmi.is_none()
-            && (self.acmi_latitude.is_some()
-                || self.acmi_longitude.is_some()
-                || self.acmi_altitude.is_some())
-        {
-            return Err(usage(
-                "acmi: --acmi-latitude/--acmi-longitude/--acmi-altitude need --acmi FILE",
-            ));
+    /// The flags as parsed.
+    pub fn overrides(&self) -> AcmiOverrides {
+        AcmiOverrides {
+            file: self.acmi.is_some(),
+            latitude_deg: self.acmi_latitude,
+            longitude_deg: self.acmi_longitude,
+            altitude_ft: self.acmi_altitude,
         }
-        Ok(o)
     }
 
-    /// Writes `tracks` to the `--acmi` file, if one was asked for.
-    pub fn write(&self, tracks: &[Track], title: &str) -> Result<()> {
-        let Some(path) = &self.acmi else {
-            return Ok(());
-        };
-        let opts = self.options()?;
-        let file = File::create(path).with_context(|| format!("--acmi {}", path.display()))?;
-        let mut w = BufWriter::new(file);
-        acmi::write_acmi(&mut w, tracks, title, TRACK_SPACING_FT, &opts)
-            .and_then(|_| w.flush())
-            .with_context(|| format!("writing {}", path.display()))?;
-        Ok(())
+    /// The reference point, validated (for `reproduce`, which has no job yet).
+    pub fn options(&self) -> anyhow::Result<AcmiOptions> {
+        let o = self.overrides().resolve().map_err(usage)?;
+        Ok(o.unwrap_or_default())
     }
+
+    /// Writes `tracks` to the `--acmi` file, if one was asked for (for `reproduce`).
+    pub fn write(&self, tracks: &[Track], title: &str) -> anyhow::Result<()> {
+        match &self.acmi {
+            Some(path) => Ok(write_acmi(path, &self.options()?, tracks, title)?),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Writes `tracks` as an ACMI recording to `path` with the reference point `opts`.
+pub fn write_acmi(path: &Path, opts: &AcmiOptions, tracks: &[Track], title: &str) -> Result<()> {
+    write_file("--acmi", path, |w| {
+        acmi::write_acmi(w, tracks, title, TRACK_SPACING_FT, opts)
+    })
 }

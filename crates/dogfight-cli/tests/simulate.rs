@@ -397,3 +397,116 @@ fn escape_law_keeps_clear_of_the_sphere_from_the_escape_region() {
         );
     }
 }
+
+/// The rows of a CSV as header-keyed maps.
+fn csv_rows(text: &str) -> Vec<std::collections::HashMap<String, String>> {
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    lines
+        .map(|l| {
+            header
+                .iter()
+                .zip(l.split(','))
+                .map(|(h, v)| (h.to_string(), v.to_string()))
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn fallbacks_reach_the_json_the_csv_and_the_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut seen_fallback = false;
+    for run in [1, 2] {
+        let init = backward_json(dir.path(), run);
+        let csv = dir.path().join(format!("e{run}.csv"));
+        let plain = dir.path().join(format!("p{run}.csv"));
+        let args = [
+            "simulate",
+            "--initial",
+            init.to_str().unwrap(),
+            "--pursuer",
+            "pseudo",
+            "--evader",
+            "pseudo",
+        ];
+        let mut with_json = args.to_vec();
+        with_json.extend([
+            "--json",
+            "--csv",
+            csv.to_str().unwrap(),
+            "--fallback-columns",
+        ]);
+        let o = dogfight(&with_json);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let rows = csv_rows(&text);
+        let mut summary = args.to_vec();
+        summary.extend(["--csv", plain.to_str().unwrap()]);
+        let o = dogfight(&summary);
+        let line = String::from_utf8(o.stdout).unwrap();
+        // Without --fallback-columns the CSV is the same minus the two last columns.
+        let stripped: Vec<String> = text
+            .lines()
+            .map(|l| l.rsplitn(3, ',').last().unwrap().to_string())
+            .collect();
+        let plain = std::fs::read_to_string(&plain).unwrap();
+        assert_eq!(plain.lines().collect::<Vec<_>>(), stripped);
+        assert!(text
+            .lines()
+            .next()
+            .unwrap()
+            .ends_with(",p_fallback,e_fallback"));
+        for (who, p) in [("pursuer", "p"), ("evader", "e")] {
+            let f = &v["fallbacks"][who];
+            let n = f["updates"].as_u64().unwrap() as usize;
+            let fell: Vec<_> = rows
+                .iter()
+                .filter(|r| r[&format!("{p}_fallback")] == "1")
+                .collect();
+            assert_eq!(fell.len(), n, "run {run} {who}");
+            assert!(rows
+                .iter()
+                .all(|r| ["0", "1"].contains(&r[&format!("{p}_fallback")].as_str())));
+            if n == 0 {
+                assert!(f["first"].is_null());
+                assert!(line.contains(&format!("{who} 0")), "{line}");
+                continue;
+            }
+            seen_fallback = true;
+            let first: f64 = fell[0]["t"].parse().unwrap();
+            assert_eq!(f["first"].as_f64().unwrap(), first);
+            assert!(
+                line.contains(&format!("{who} {n} updates from {first:.4} s")),
+                "{line}"
+            );
+            // The pseudo law falls back exactly where (6-95) has no valid time-to-go.
+            for r in &fell {
+                assert_eq!(
+                    r[&format!("{p}_time_to_go")],
+                    "",
+                    "run {run} {who} t = {}",
+                    r["t"]
+                );
+            }
+        }
+    }
+    assert!(
+        seen_fallback,
+        "Run 2's escape uses the pseudo law's fallback"
+    );
+}
+
+#[test]
+fn simulate_help_lists_every_law_and_the_defaults() {
+    let o = dogfight(&["simulate", "--help"]);
+    assert!(o.status.success());
+    let help = String::from_utf8(o.stdout).unwrap();
+    for (name, _, _) in dogfight_core::strategy::STRATEGIES {
+        assert!(help.contains(name), "--help lacks {name}");
+    }
+    let d = dogfight_core::solve::engage::EngageOptions::default();
+    assert!(help.contains(&format!("else {})", d.dt)), "{help}");
+    assert!(help.contains(&format!("else {})", d.max_time)), "{help}");
+}

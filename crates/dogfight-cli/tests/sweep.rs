@@ -597,11 +597,13 @@ fn parquet_output_needs_the_feature() {
 
 #[test]
 fn progress_bar_on_a_terminal_only() {
-    // `script` runs the command on a pseudo-terminal (util-linux); without it, skip.
-    if Command::new("script").arg("--version").output().is_err() {
-        eprintln!("skipped: `script` (util-linux) is not installed, so no pseudo-terminal");
-        return;
-    }
+    // `script` runs the command on a pseudo-terminal. It is required: Debian ships it in
+    // bsdutils (util-linux), an Essential package, so every CI image has it.
+    let found = Command::new("script").arg("--version").output();
+    assert!(
+        found.is_ok_and(|o| o.status.success()),
+        "this test needs script(1) from util-linux (Debian: bsdutils) for a pseudo-terminal"
+    );
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("tty.csv");
     let cmd = format!(

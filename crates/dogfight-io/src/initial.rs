@@ -5,11 +5,15 @@
 
 use std::path::Path;
 
-use dogfight_core::model::ModelKind;
-use dogfight_core::{Error, Flight, TerminalParams};
+use dogfight_core::model::{AnyModel, ModelKind, SpeedsFrom};
+use dogfight_core::solve::backward::Limits;
+use dogfight_core::solve::engage::EngageOptions;
+use dogfight_core::strategy;
+use dogfight_core::{Error, Flight, GameParams, TerminalParams, TerminalState};
 use serde_json::Value;
 
-use crate::scenario::{Scenario, ScenarioError};
+use crate::acmi::AcmiOptions;
+use crate::scenario::{Overrides, Scenario, ScenarioError};
 
 /// What an initial-state file says.
 #[derive(Debug, Clone)]
@@ -124,4 +128,229 @@ fn from_backward_json(v: &Value) -> Result<Initial, Error> {
         duration,
         scenario: Scenario::default(),
     })
+}
+
+/// A validated forward engagement (`simulate`).
+#[derive(Debug, Clone)]
+pub struct EngageJob {
+    /// Which model.
+    pub model: ModelKind,
+    /// Aircraft and game constants.
+    pub params: GameParams,
+    /// `[pursuer, evader]` at t = 0 (checked against the model when the problem is built).
+    pub flights: [Flight; 2],
+    /// The pursuer's and the evader's laws, each one that fits the model.
+    pub laws: [String; 2],
+    /// Update interval, duration, integrator and limits.
+    pub options: EngageOptions,
+    /// S1..S7 of the backward run the start came from (`backward --json`).
+    pub terminal: Option<TerminalParams>,
+    /// The duration of that run, s.
+    pub duration: Option<f64>,
+    /// The ACMI reference point, when a recording is asked for.
+    pub acmi: Option<AcmiOptions>,
+}
+
+impl EngageJob {
+    /// The terminal state of the backward run the start came from, if known.
+    pub fn terminal_state(&self) -> Option<TerminalState> {
+        self.terminal
+            .map(|t| t.terminal_state(self.params.capture_radius))
+    }
+
+    /// The model. Its zero-g speeds and vectogram forces come from the terminal state when the
+    /// start came from a backward run with known S1..S7 (so that the engagement flies the
+    /// model the start was computed with), else from the start (the rule of
+    /// [`dogfight_core::model::kind`]).
+    pub fn build_model(&self) -> AnyModel {
+        match self.terminal_state() {
+            Some(t) => self.model.build(&self.params, SpeedsFrom::Terminal(&t)),
+            None => self
+                .model
+                .build(&self.params, SpeedsFrom::Start(&self.flights)),
+        }
+    }
+
+    /// For an `open-loop` law: the terminal state and duration of the backward run to replay
+    /// (both known: checked when the job was built).
+    pub fn replay(&self) -> Option<(TerminalState, f64)> {
+        Some((self.terminal_state()?, self.duration?))
+    }
+}
+
+/// A validated shooting job (`solve`, standard model only).
+#[derive(Debug, Clone)]
+pub struct SolveJob {
+    /// Aircraft and game constants.
+    pub params: GameParams,
+    /// `[pursuer, evader]` at t = 0.
+    pub flights: [Flight; 2],
+    /// Domain limits of the paths.
+    pub limits: Limits,
+    /// `--max-time`, s (positive, finite).
+    pub max_time: Option<f64>,
+    /// `--max-iterations` (at least 1).
+    pub max_iterations: Option<usize>,
+}
+
+impl Initial {
+    /// Validates the file merged with `o` into an engagement: the model (`--model`, else the
+    /// file's, else standard), both laws (flags, else `[strategy]`) fitting it, the options,
+    /// and the backward run an `open-loop` law replays.
+    pub fn resolve_engage(&self, o: &Overrides) -> Result<EngageJob, Error> {
+        let s = &self.scenario;
+        let params = s.params_with(o);
+        params.validate()?;
+        let model: ModelKind = match &o.model {
+            Some(m) => m.parse()?,
+            None => self.model.unwrap_or(ModelKind::Standard),
+        };
+        let strat = s.strategy.clone().unwrap_or_default();
+        let mut laws = [String::new(), String::new()];
+        for (slot, (flag, file, field)) in laws.iter_mut().zip([
+            (&o.pursuer, strat.pursuer, "pursuer"),
+            (&o.evader, strat.evader, "evader"),
+        ]) {
+            *slot = flag.clone().or(file).ok_or_else(|| {
+                Error::field(
+                    field,
+                    format!("no strategy given (--{field} NAME or [strategy] {field})"),
+                )
+            })?;
+        }
+        for (name, field) in laws.iter().zip(["pursuer", "evader"]) {
+            strategy::check_fits(name, model, field)?;
+        }
+        let options = s.engage_options_with(o);
+        options.validate()?;
+        let acmi = o.acmi.resolve()?;
+        for (name, field) in laws.iter().zip(["pursuer", "evader"]) {
+            if name == "open-loop" && (self.terminal.is_none() || self.duration.is_none()) {
+                return Err(Error::field(
+                    field,
+                    "open-loop replays a backward solution: give --initial the JSON of \
+                     `dogfight backward --json` (its terminal parameters and duration are used)",
+                ));
+            }
+        }
+        Ok(EngageJob {
+            model,
+            params,
+            flights: self.flights,
+            laws,
+            options,
+            terminal: self.terminal,
+            duration: self.duration,
+            acmi,
+        })
+    }
+
+    /// Validates the file merged with `o` into a shooting job (the standard model only).
+    pub fn resolve_solve(&self, o: &Overrides) -> Result<SolveJob, Error> {
+        let named = match &o.model {
+            Some(m) => Some(m.parse()?),
+            None => self.model,
+        };
+        if let Some(m) = named.filter(|m| *m != ModelKind::Standard) {
+            return Err(Error::field(
+                "model",
+                format!("solve is for the standard model, the file names {m}"),
+            ));
+        }
+        let params = self.scenario.params_with(o);
+        params.validate()?;
+        if let Some(t) = o.max_time.filter(|t| !(t.is_finite() && *t > 0.0)) {
+            return Err(Error::field(
+                "max_time",
+                format!("must be positive, got {t}"),
+            ));
+        }
+        if o.max_iterations == Some(0) {
+            return Err(Error::field("max_iterations", "must be at least 1"));
+        }
+        Ok(SolveJob {
+            params,
+            flights: self.flights,
+            limits: self.scenario.backward_options().limits,
+            max_time: o.max_time,
+            max_iterations: o.max_iterations,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn initial(terminal: Option<TerminalParams>) -> Initial {
+        let f = |x: f64, speed: f64| Flight {
+            pos: [x, 0.0, 0.0],
+            speed,
+            gamma: 0.0,
+            chi: 0.0,
+        };
+        Initial {
+            flights: [f(0.0, 900.0), f(9000.0, 800.0)],
+            model: Some(ModelKind::Vectogram),
+            terminal,
+            duration: terminal.map(|_| 10.0),
+            scenario: Scenario::default(),
+        }
+    }
+
+    fn laws(names: [&str; 2]) -> Overrides {
+        Overrides {
+            pursuer: Some(names[0].into()),
+            evader: Some(names[1].into()),
+            ..Overrides::default()
+        }
+    }
+
+    #[test]
+    fn the_vectogram_force_comes_from_t_f_when_s_is_known_else_from_the_start() {
+        let run1 = TerminalParams::new([1200.0, 0.001, 0.001, 0.001, 1100.0, -0.001, -0.001]);
+        let o = laws(["vectogram", "vectogram"]);
+        let force = |i: &Initial| match i.resolve_engage(&o).unwrap().build_model() {
+            AnyModel::Vectogram(v) => v.force,
+            other => panic!("{other:?}"),
+        };
+        let a = GameParams::default().pursuer;
+        let k = a.k_d * a.cl_max;
+        // F = k_D V^2 C_Lmax (Eq. 6-99): at S1, S5 = 1200, 1100 ft/s, or at 900, 800 ft/s.
+        let f = force(&initial(Some(run1)));
+        assert!(
+            (f[0] - k * 1200.0 * 1200.0).abs() < 1e-9 && (f[1] - k * 1100.0 * 1100.0).abs() < 1e-9
+        );
+        let f = force(&initial(None));
+        assert!((f[0] - k * 900.0 * 900.0).abs() < 1e-9 && (f[1] - k * 800.0 * 800.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn laws_are_checked_against_the_model_and_open_loop_needs_a_backward_run() {
+        let i = initial(None);
+        let e = i
+            .resolve_engage(&laws(["pseudo", "vectogram"]))
+            .unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("pursuer: strategy 'pseudo' does not fit"),
+            "{e}"
+        );
+        let e = i
+            .resolve_engage(&laws(["vectogram", "open-loop"]))
+            .unwrap_err();
+        assert!(
+            e.to_string().starts_with("evader: open-loop replays"),
+            "{e}"
+        );
+        let run = initial(Some(TerminalParams::new([
+            1200.0, 0.0, 0.0, 0.0, 1100.0, 0.0, 0.0,
+        ])));
+        let job = run
+            .resolve_engage(&laws(["open-loop", "open-loop"]))
+            .unwrap();
+        assert_eq!(job.replay().map(|r| r.1), Some(10.0));
+        let e = i.resolve_engage(&Overrides::default()).unwrap_err();
+        assert!(e.to_string().contains("--pursuer NAME"), "{e}");
+    }
 }

@@ -8,5 +8,8 @@ pub mod output;
 pub mod plot;
 pub mod scenario;
 pub mod sweep;
+pub mod table;
 
-pub use scenario::{BackwardScenario, Scenario, ScenarioError};
+pub use initial::{EngageJob, Initial, SolveJob};
+pub use scenario::{AcmiOverrides, BackwardJob, Overrides, Scenario, ScenarioError};
+pub use sweep::SweepJob;

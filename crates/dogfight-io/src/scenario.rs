@@ -56,12 +56,15 @@
 //! chi = 0.5
 //! ```
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use dogfight_core::model::ModelKind;
+use dogfight_core::model::{AnyModel, ModelKind, SpeedsFrom};
 use dogfight_core::ode;
-use dogfight_core::solve::backward::{BackwardOptions, Limits};
-use dogfight_core::{Aircraft, Error, Flight, GameParams, TerminalParams};
+use dogfight_core::solve::backward::{BackwardOptions, Limits, Record};
+use dogfight_core::solve::engage::EngageOptions;
+use dogfight_core::{Aircraft, Error, Flight, GameParams, TerminalParams, TerminalState};
+
+use crate::acmi::{AcmiError, AcmiOptions};
 use serde::Deserialize;
 
 /// Why a scenario could not be read.
@@ -83,6 +86,9 @@ pub enum ScenarioError {
         /// toml's message, folded onto one line.
         message: String,
     },
+    /// A command-line setting is out of range.
+    #[error("{0}")]
+    Flag(Error),
     /// A value is out of range.
     #[error("{path}: {source}")]
     Invalid {
@@ -225,9 +231,102 @@ pub struct LimitsSection {
     pub max_abs_gamma_deg: Option<f64>,
 }
 
-/// A validated backward job.
+/// Command-line settings as parsed, ripgrep's "low-level arguments": every field optional,
+/// nothing validated. Each one given wins over the scenario file. [`Scenario::resolve_backward`],
+/// [`Initial::resolve_engage`](crate::initial::Initial::resolve_engage),
+/// [`Initial::resolve_solve`](crate::initial::Initial::resolve_solve) and
+/// [`Scenario::resolve_sweep`] merge them with the file (through [`Scenario::params_with`] and
+/// [`Scenario::engage_options_with`], the only places where flags meet the file) and validate
+/// the result into a job, once, before any work. No command edits a [`Scenario`].
+#[derive(Debug, Clone, Default)]
+pub struct Overrides {
+    /// `--model`.
+    pub model: Option<String>,
+    /// `--terminal S1,...,S7` (ft/s, rad).
+    pub terminal: Option<Vec<f64>>,
+    /// `--duration`, s of backward integration.
+    pub duration: Option<f64>,
+    /// `--clmax`: C_Lmax of both aircraft.
+    pub clmax: Option<f64>,
+    /// `--sample-dt`: record the backward path every DT s instead of at every step.
+    pub sample_dt: Option<f64>,
+    /// `--through-capture-sphere`.
+    pub through_capture_sphere: bool,
+    /// `--pursuer`: the pursuer's law.
+    pub pursuer: Option<String>,
+    /// `--evader`: the evader's law.
+    pub evader: Option<String>,
+    /// `--dt`: s between control updates.
+    pub dt: Option<f64>,
+    /// `--max-time`: longest engagement (or solve), s.
+    pub max_time: Option<f64>,
+    /// `--max-iterations` of `solve`.
+    pub max_iterations: Option<usize>,
+    /// `--ranges FILE` of a sweep.
+    pub ranges: Option<PathBuf>,
+    /// `--shard i/n` of a sweep.
+    pub shard: Option<String>,
+    /// `--acmi` and its reference point.
+    pub acmi: AcmiOverrides,
+}
+
+/// `--terminal S1,...,S7` as typed: seven numbers (checked with the job).
+pub fn parse_terminal(cells: &[String]) -> Result<Vec<f64>, Error> {
+    let number = |(i, v): (usize, &String)| {
+        v.trim().parse::<f64>().map_err(|_| {
+            Error::field(
+                format!("terminal.s{}", i + 1),
+                format!("'{v}' is not a number (expected --terminal S1,...,S7)"),
+            )
+        })
+    };
+    cells.iter().enumerate().map(number).collect()
+}
+
+/// `--acmi FILE` (whether one is given) and `--acmi-latitude/-longitude/-altitude`.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct AcmiOverrides {
+    /// Whether a recording is asked for.
+    pub file: bool,
+    /// Degrees north.
+    pub latitude_deg: Option<f64>,
+    /// Degrees east.
+    pub longitude_deg: Option<f64>,
+    /// ft.
+    pub altitude_ft: Option<f64>,
+}
+
+impl AcmiOverrides {
+    /// The validated reference point when a recording is asked for, `None` otherwise; a
+    /// reference point without a recording is an error.
+    pub fn resolve(&self) -> Result<Option<AcmiOptions>, Error> {
+        let d = AcmiOptions::default();
+        let o = AcmiOptions {
+            latitude_deg: self.latitude_deg.unwrap_or(d.latitude_deg),
+            longitude_deg: self.longitude_deg.unwrap_or(d.longitude_deg),
+            altitude_offset_ft: self.altitude_ft.unwrap_or(d.altitude_offset_ft),
+        };
+        o.validate().map_err(|e| match e {
+            AcmiError::InvalidField { field, reason } => Error::field(field, reason),
+            other => Error::field("acmi", other.to_string()),
+        })?;
+        let placed = self.latitude_deg.is_some()
+            || self.longitude_deg.is_some()
+            || self.altitude_ft.is_some();
+        match (self.file, placed) {
+            (true, _) => Ok(Some(o)),
+            (false, false) => Ok(None),
+            (false, true) => Err(Error::field(
+                "acmi",
+                "--acmi-latitude/--acmi-longitude/--acmi-altitude need --acmi FILE",
+            )),
+        }
+    }
+}
+
+/// A validated backward job (`backward`, `runs`): the minimax path from S1..S7.
 #[derive(Debug, Clone)]
-pub struct BackwardScenario {
+pub struct BackwardJob {
     /// Which model.
     pub model: ModelKind,
     /// Aircraft and game constants.
@@ -238,6 +337,21 @@ pub struct BackwardScenario {
     pub duration: f64,
     /// Integration settings.
     pub options: BackwardOptions,
+    /// The ACMI reference point, when a recording is asked for.
+    pub acmi: Option<AcmiOptions>,
+}
+
+impl BackwardJob {
+    /// The terminal state of S1..S7 on the capture sphere (Eqs 4-82..4-93).
+    pub fn terminal_state(&self) -> TerminalState {
+        self.terminal.terminal_state(self.params.capture_radius)
+    }
+
+    /// The model, its zero-g speeds and vectogram forces taken from the terminal state `t`
+    /// (the rule of [`dogfight_core::model::kind`]).
+    pub fn build_model(&self, t: &TerminalState) -> AnyModel {
+        self.model.build(&self.params, SpeedsFrom::Terminal(t))
+    }
 }
 
 impl Scenario {
@@ -259,17 +373,25 @@ impl Scenario {
         })
     }
 
-    /// Validates into a backward job. `name` labels errors.
-    pub fn backward(&self, name: &str) -> Result<BackwardScenario, ScenarioError> {
-        self.validate_backward()
-            .map_err(|source| ScenarioError::Invalid {
-                path: name.to_string(),
-                source,
-            })
+    /// Validates the file merged with `o` into a backward job; `source` labels errors (the
+    /// file's name, or "command line").
+    pub fn resolve_backward(
+        &self,
+        source: &str,
+        o: &Overrides,
+    ) -> Result<BackwardJob, ScenarioError> {
+        let mut job = self
+            .validate_backward(o)
+            .map_err(|e| ScenarioError::Invalid {
+                path: source.to_string(),
+                source: e,
+            })?;
+        job.acmi = o.acmi.resolve().map_err(ScenarioError::Flag)?;
+        Ok(job)
     }
 
-    fn validate_backward(&self) -> Result<BackwardScenario, Error> {
-        let model: ModelKind = match &self.model {
+    fn validate_backward(&self, o: &Overrides) -> Result<BackwardJob, Error> {
+        let model: ModelKind = match o.model.as_ref().or(self.model.as_ref()) {
             Some(m) => m.parse()?,
             None => {
                 return Err(Error::field(
@@ -278,12 +400,14 @@ impl Scenario {
                 ))
             }
         };
-        let duration = self
+        let duration = o
             .duration
+            .or(self.duration)
             .ok_or_else(|| Error::field("duration", "missing"))?;
-        let s = self
+        let s = o
             .terminal
             .as_ref()
+            .or(self.terminal.as_ref())
             .ok_or_else(|| Error::field("terminal", "missing (seven numbers S1..S7)"))?;
         let s: [f64; 7] = s.as_slice().try_into().map_err(|_| {
             Error::field(
@@ -293,18 +417,49 @@ impl Scenario {
         })?;
         let terminal = TerminalParams::new(s);
         terminal.validate()?;
-        let params = self.game_params();
+        let params = self.params_with(o);
         params.validate()?;
-        let options = self.backward_options();
+        let mut options = self.backward_options();
         options.ode.validate()?;
         options.limits.validate()?;
-        Ok(BackwardScenario {
+        if let Some(dt) = o.sample_dt {
+            options.record = Record::Every(dt);
+        }
+        options.through_capture_sphere |= o.through_capture_sphere;
+        Ok(BackwardJob {
             model,
             params,
             terminal,
             duration,
             options,
+            acmi: None,
         })
+    }
+
+    /// The game constants with `--clmax` for both aircraft (not yet validated).
+    pub fn params_with(&self, o: &Overrides) -> GameParams {
+        let p = self.game_params();
+        match o.clmax {
+            Some(c) => p.with_cl_max(c),
+            None => p,
+        }
+    }
+
+    /// The engagement options: `--dt` and `--max-time`, else the file's `dt` and `max_time`,
+    /// else the defaults; the file's limits and integrator tolerances (its step limit is not
+    /// used). Not yet validated.
+    pub fn engage_options_with(&self, o: &Overrides) -> EngageOptions {
+        let d = EngageOptions::default();
+        let b = self.backward_options();
+        let mut e = EngageOptions {
+            dt: o.dt.or(self.dt).unwrap_or(d.dt),
+            max_time: o.max_time.or(self.max_time).unwrap_or(d.max_time),
+            limits: b.limits,
+            ..d
+        };
+        e.ode.rtol = b.ode.rtol;
+        e.ode.atol = b.ode.atol;
+        e
     }
 
     /// The game constants, defaults where absent (not yet validated).
@@ -362,4 +517,94 @@ fn one_line(s: &str) -> String {
         .filter(|l| !l.is_empty() && *l != "|")
         .collect::<Vec<_>>()
         .join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FILE: &str = "model = \"zero-g\"\nduration = 4.0\ndt = 0.05\n\
+        terminal = [1200, 0.1, 0.1, 0.1, 1100, -0.1, -0.1]\n[evader]\ncl_max = 0.7\n\
+        [integrator]\nrtol = 1e-9\nmax_steps = 7\n";
+
+    #[test]
+    fn flags_win_over_the_file() {
+        let s = Scenario::from_toml(FILE, "s.toml").unwrap();
+        let job = s.resolve_backward("s.toml", &Overrides::default()).unwrap();
+        assert_eq!(job.model, ModelKind::ZeroG);
+        assert_eq!((job.duration, job.params.evader.cl_max), (4.0, 0.7));
+        assert_eq!(
+            job.params.pursuer.cl_max,
+            GameParams::default().pursuer.cl_max
+        );
+        assert_eq!(job.options.ode.rtol, 1e-9);
+        let o = Overrides {
+            model: Some("vectogram".into()),
+            duration: Some(2.0),
+            clmax: Some(0.8),
+            sample_dt: Some(0.5),
+            ..Overrides::default()
+        };
+        let job = s.resolve_backward("s.toml", &o).unwrap();
+        assert_eq!(job.model, ModelKind::Vectogram);
+        assert_eq!(job.duration, 2.0);
+        assert_eq!(
+            [job.params.pursuer.cl_max, job.params.evader.cl_max],
+            [0.8; 2]
+        );
+        assert_eq!(job.options.record, Record::Every(0.5));
+        // A bad flag is named, with the source it was merged into.
+        let o = Overrides {
+            clmax: Some(-1.0),
+            ..Overrides::default()
+        };
+        let e = s.resolve_backward("s.toml", &o).unwrap_err().to_string();
+        assert!(e.starts_with("s.toml: pursuer.cl_max"), "{e}");
+    }
+
+    #[test]
+    fn engage_options_take_the_file_s_settings_under_the_flags() {
+        let s = Scenario::from_toml(FILE, "s.toml").unwrap();
+        let e = s.engage_options_with(&Overrides::default());
+        assert_eq!(
+            (e.dt, e.max_time),
+            (0.05, EngageOptions::default().max_time)
+        );
+        assert_eq!(e.ode.rtol, 1e-9);
+        // The file's step limit is for backward paths only.
+        assert_eq!(e.ode.max_steps, EngageOptions::default().ode.max_steps);
+        let o = Overrides {
+            dt: Some(0.2),
+            max_time: Some(9.0),
+            ..Overrides::default()
+        };
+        let e = s.engage_options_with(&o);
+        assert_eq!((e.dt, e.max_time), (0.2, 9.0));
+    }
+
+    #[test]
+    fn the_acmi_reference_point_needs_a_recording() {
+        let none = AcmiOverrides::default();
+        assert_eq!(none.resolve(), Ok(None));
+        let file = AcmiOverrides { file: true, ..none };
+        assert_eq!(file.resolve(), Ok(Some(AcmiOptions::default())));
+        let placed = AcmiOverrides {
+            latitude_deg: Some(10.0),
+            ..none
+        };
+        assert!(placed
+            .resolve()
+            .unwrap_err()
+            .to_string()
+            .contains("need --acmi FILE"));
+        let bad = AcmiOverrides {
+            latitude_deg: Some(95.0),
+            ..file
+        };
+        assert!(bad
+            .resolve()
+            .unwrap_err()
+            .to_string()
+            .starts_with("acmi.latitude"));
+    }
 }

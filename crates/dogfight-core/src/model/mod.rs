@@ -8,10 +8,12 @@
 //! Every model's state starts with the position x, y, z (ft), so the position costates, which
 //! are constant in all three models, sit in components 0..3.
 
+pub mod kind;
 pub mod standard;
 pub mod vectogram;
 pub mod zero_g;
 
+pub use kind::{AnyModel, ModelKind, SpeedsFrom};
 pub use standard::Standard;
 pub use vectogram::Vectogram;
 pub use zero_g::ZeroG;
@@ -288,53 +290,6 @@ pub(crate) fn check_flight(
         ));
     }
     Ok(())
-}
-
-/// The three models, by name (for the command line and scenario files).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ModelKind {
-    /// [`Standard`].
-    Standard,
-    /// [`ZeroG`].
-    ZeroG,
-    /// [`Vectogram`].
-    Vectogram,
-}
-
-impl ModelKind {
-    /// All models.
-    pub const ALL: [ModelKind; 3] = [ModelKind::Standard, ModelKind::ZeroG, ModelKind::Vectogram];
-
-    /// The command-line name: `standard`, `zero-g`, `vectogram`.
-    pub fn name(self) -> &'static str {
-        match self {
-            ModelKind::Standard => Standard::NAME,
-            ModelKind::ZeroG => ZeroG::NAME,
-            ModelKind::Vectogram => Vectogram::NAME,
-        }
-    }
-}
-
-impl core::fmt::Display for ModelKind {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl core::str::FromStr for ModelKind {
-    type Err = crate::Error;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "standard" => Ok(ModelKind::Standard),
-            "zero-g" | "zero_g" => Ok(ModelKind::ZeroG),
-            "vectogram" => Ok(ModelKind::Vectogram),
-            other => Err(crate::Error::field(
-                "model",
-                format!("unknown model '{other}' (expected standard, zero-g or vectogram)"),
-            )),
-        }
-    }
 }
 
 /// The lift that points along the part of `dir` normal to the velocity, with |C_L| = `c`

@@ -127,6 +127,32 @@ pub struct EngageSolution<const N: usize> {
     pub started_inside: bool,
     /// Why it stopped, for `Outcome::Stopped`.
     pub stop_detail: Option<String>,
+    /// `[pursuer, evader]`: the updates at which each law used its documented fallback
+    /// ([`Diagnostics::fallback`]), counted over [`updates`](Self::updates).
+    pub fallbacks: [Fallbacks; 2],
+}
+
+/// How often one law fell back during an engagement (e.g. no valid root of the quartic
+/// (6-95) for the vectogram-based laws, or no converged solve for `optimal`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct Fallbacks {
+    /// Updates at which the law used its fallback.
+    pub updates: usize,
+    /// The time of the first of them, s.
+    pub first: Option<f64>,
+}
+
+impl<const N: usize> EngageSolution<N> {
+    /// Appends an update, counting the laws' fallbacks.
+    fn record(&mut self, u: Update<N>) {
+        for (f, d) in self.fallbacks.iter_mut().zip(&u.diagnostics) {
+            if d.fallback {
+                f.updates += 1;
+                f.first.get_or_insert(u.t);
+            }
+        }
+        self.updates.push(u);
+    }
 }
 
 /// An engagement: a model, both initial states, R and options.
@@ -319,6 +345,7 @@ pub fn simulate<M: Model<N>, const N: usize>(
         final_state: y,
         started_inside: false,
         stop_detail: None,
+        fallbacks: [Fallbacks::default(); 2],
     };
     let mut flyer = Flyer {
         model: m,
@@ -342,7 +369,7 @@ pub fn simulate<M: Model<N>, const N: usize>(
 
     if r0 <= big_r {
         let (controls, diagnostics) = decide_all(&mut flyer, 0.0, &y);
-        sol.updates.push(Update {
+        sol.record(Update {
             t: 0.0,
             state: y,
             controls,
@@ -371,7 +398,7 @@ pub fn simulate<M: Model<N>, const N: usize>(
     let mut t = 0.0;
     for k in 1..=n_updates {
         let (controls, diagnostics) = decide_all(&mut flyer, t, &y);
-        sol.updates.push(Update {
+        sol.record(Update {
             t,
             state: y,
             controls,

@@ -1,5 +1,8 @@
-//! Sweep files: grid specs, ranges files and shard specs parsed strictly; the resumable CSV
-//! journal every sweep writes; and the ordered parallel loop that fills it.
+//! Sweep files: the validated [`SweepJob`]; grid specs, ranges files and shard specs parsed
+//! strictly; the output files ([`SweepOutput`]); the resumable CSV journal every sweep writes,
+//! the ordered parallel loop that fills it, and its readers ([`read_starts`] for `sweep
+//! engage --from`, [`pair_stats`] for the closing summary), all through the row types of
+//! [`crate::table`].
 //!
 //! **Resumption.** Rows go to the output in index order, a whole chunk at a time, each chunk
 //! flushed before the next is started, so after an interruption at any point (Ctrl-C or
@@ -15,10 +18,26 @@ use std::io::{self, Read, Seek, SeekFrom, Write};
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use dogfight_core::sweep::TerminalRanges;
+use dogfight_core::model::ModelKind;
+use dogfight_core::solve::backward::BackwardOptions;
+use dogfight_core::solve::engage::EngageOptions;
+use dogfight_core::sweep::{Design, TerminalRanges};
+use dogfight_core::GameParams;
 use serde::Deserialize;
 use serde_json::Value;
 use thiserror::Error;
+
+use crate::scenario::{Overrides, Scenario};
+
+mod engage;
+#[cfg(feature = "parquet")]
+mod parquet;
+
+pub use engage::{
+    law_pairs, pair_stats, read_starts, summary_table, EngageStarts, FileStart, PairStats,
+};
+#[cfg(feature = "parquet")]
+pub use parquet::csv_to_parquet;
 
 /// Errors of sweep inputs and files.
 #[derive(Debug, Error)]
@@ -47,16 +66,70 @@ pub enum SweepError {
         /// Why.
         reason: String,
     },
+    /// A game, model or integrator setting is out of range.
+    #[error(transparent)]
+    Setting(#[from] dogfight_core::Error),
 }
 
-fn invalid(field: &str, reason: impl Into<String>) -> SweepError {
+/// A validated sweep: the model, constants and options every row uses, the ranges of S1..S7
+/// and this run's shard.
+#[derive(Debug, Clone)]
+pub struct SweepJob {
+    /// Which model (`--model`; the zero-g speeds and vectogram forces follow the rule of
+    /// [`dogfight_core::model::kind`]: terminal speeds for backward rows, start speeds for
+    /// engagements).
+    pub model: ModelKind,
+    /// Aircraft and game constants.
+    pub params: GameParams,
+    /// Backward integration settings.
+    pub options: BackwardOptions,
+    /// Engagement settings (`sweep engage`).
+    pub engage: EngageOptions,
+    /// The ranges of S1..S7 (`--ranges`, else the defaults), reaching the usable part.
+    pub ranges: TerminalRanges,
+    /// `--shard`, else the whole.
+    pub shard: Shard,
+}
+
+impl Scenario {
+    /// Validates the file merged with `o` into a sweep job.
+    pub fn resolve_sweep(&self, o: &Overrides) -> Result<SweepJob, SweepError> {
+        let params = self.params_with(o);
+        params.validate()?;
+        let options = self.backward_options();
+        options.limits.validate()?;
+        options.ode.validate().map_err(dogfight_core::Error::from)?;
+        let model: ModelKind = o.model.as_deref().unwrap_or("standard").parse()?;
+        let ranges = match &o.ranges {
+            Some(p) => read_ranges(p)?,
+            None => TerminalRanges::default(),
+        };
+        ranges.validate(params.capture_radius)?;
+        let shard = match &o.shard {
+            Some(s) => Shard::parse(s)?,
+            None => Shard::default(),
+        };
+        let engage = self.engage_options_with(o);
+        engage.validate()?;
+        Ok(SweepJob {
+            model,
+            params,
+            options,
+            engage,
+            ranges,
+            shard,
+        })
+    }
+}
+
+pub(crate) fn invalid(field: &str, reason: impl Into<String>) -> SweepError {
     SweepError::Invalid {
         field: field.to_string(),
         reason: reason.into(),
     }
 }
 
-fn io_err(path: &Path, source: io::Error) -> SweepError {
+pub(crate) fn io_err(path: &Path, source: io::Error) -> SweepError {
     SweepError::Io {
         path: path.display().to_string(),
         source,
@@ -116,6 +189,36 @@ pub fn parse_grid(spec: &str) -> Result<[usize; 7], SweepError> {
         Some(t) if t <= 1 << 40 => Ok(counts),
         _ => Err(invalid("--grid", "more than 2^40 points")),
     }
+}
+
+/// The design of `--grid SPEC` or `--random N` (with `--seed`): exactly one of them.
+pub fn design(grid: Option<&str>, random: Option<u64>, seed: u64) -> Result<Design, SweepError> {
+    match (grid, random) {
+        (Some(_), Some(_)) => Err(invalid("--grid and --random", "give one of them")),
+        (None, None) => Err(invalid("design", "give --grid SPEC or --random N")),
+        (Some(g), None) => Ok(Design::Grid {
+            counts: parse_grid(g)?,
+        }),
+        (None, Some(0)) => Err(invalid("--random", "needs at least 1 row")),
+        (None, Some(n)) => Ok(Design::Random { n, seed }),
+    }
+}
+
+/// `--durations MIN:MAX`: seconds, 0 < MIN <= MAX.
+pub fn parse_durations(s: &str) -> Result<(f64, f64), SweepError> {
+    let bad = || {
+        invalid(
+            "--durations",
+            format!("'{s}' is not MIN:MAX seconds with 0 < MIN <= MAX"),
+        )
+    };
+    let (a, b) = s.split_once(':').ok_or_else(bad)?;
+    let lo: f64 = a.trim().parse().map_err(|_| bad())?;
+    let hi: f64 = b.trim().parse().map_err(|_| bad())?;
+    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo <= hi) {
+        return Err(bad());
+    }
+    Ok((lo, hi))
 }
 
 #[derive(Deserialize)]
@@ -422,110 +525,78 @@ where
     Ok(())
 }
 
-/// A CSV cell: shortest round-trip form of a float, empty for none.
-pub fn cell(v: Option<f64>) -> String {
-    v.map_or(String::new(), |x| x.to_string())
+/// Where a sweep's rows go: the CSV journal, and the Parquet file it becomes when complete
+/// (`--out FILE.parquet`: the journal is then `FILE.parquet.rows.csv`).
+#[derive(Debug, Clone)]
+pub struct SweepOutput {
+    /// The CSV the rows are appended to.
+    pub journal: PathBuf,
+    /// The Parquet file, if asked for.
+    pub parquet: Option<PathBuf>,
 }
 
-/// Parquet column type of a sweep column, by name.
-#[cfg(feature = "parquet")]
-fn parquet_type(name: &str) -> &'static str {
-    match name {
-        "index" | "start" | "rhs_evaluations" => "INT64",
-        "stop" | "pursuer" | "evader" | "outcome" | "backward_stop" => "BYTE_ARRAY (UTF8)",
-        "started_inside" => "BOOLEAN",
-        _ => "DOUBLE",
-    }
-}
-
-/// Converts a finished sweep CSV (this module's journal) into a Parquet file with typed
-/// columns (INT64 indices and counters, DOUBLE numbers, UTF8 names, BOOLEAN flags; empty cells
-/// are nulls), readable by pandas, polars and DuckDB. Returns the number of rows. Values are
-/// the CSV's exactly (shortest round-trip text parses back to the same f64).
-#[cfg(feature = "parquet")]
-pub fn csv_to_parquet(csv_path: &Path, out: &Path) -> Result<u64, SweepError> {
-    use std::sync::Arc;
-
-    use parquet::column::writer::ColumnWriter;
-    use parquet::data_type::ByteArray;
-    use parquet::file::properties::WriterProperties;
-    use parquet::file::writer::SerializedFileWriter;
-    use parquet::schema::parser::parse_message_type;
-
-    let pq = |e: parquet::errors::ParquetError| io_err(out, io::Error::other(e.to_string()));
-    let text = std::fs::read_to_string(csv_path).map_err(|e| io_err(csv_path, e))?;
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
-    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    let fields: Vec<String> = header
-        .iter()
-        .map(|h| match parquet_type(h).split_once(' ') {
-            Some((physical, logical)) => format!("OPTIONAL {physical} {h} {logical};"),
-            None => format!("OPTIONAL {} {h};", parquet_type(h)),
-        })
-        .collect();
-    let schema =
-        parse_message_type(&format!("message sweep {{ {} }}", fields.join(" "))).map_err(pq)?;
-    let tmp = {
-        let mut s = out.as_os_str().to_owned();
-        s.push(".tmp");
-        PathBuf::from(s)
-    };
-    let file = File::create(&tmp).map_err(|e| io_err(&tmp, e))?;
-    let props = Arc::new(WriterProperties::builder().build());
-    let mut w = SerializedFileWriter::new(file, Arc::new(schema), props).map_err(pq)?;
-    const GROUP: usize = 1 << 16;
-    for group in rows.chunks(GROUP) {
-        let mut rg = w.next_row_group().map_err(pq)?;
-        let mut k = 0;
-        while let Some(mut col) = rg.next_column().map_err(pq)? {
-            let cells: Vec<&str> = group
-                .iter()
-                .map(|r| r.get(k).copied().unwrap_or(""))
-                .collect();
-            let def: Vec<i16> = cells.iter().map(|c| i16::from(!c.is_empty())).collect();
-            let present = cells.iter().filter(|c| !c.is_empty());
-            let bad = |c: &str| {
-                io_err(
-                    csv_path,
-                    io::Error::other(format!(
-                        "column {}: '{c}' is not a {}",
-                        header[k],
-                        parquet_type(header[k])
-                    )),
-                )
-            };
-            match col.untyped() {
-                ColumnWriter::Int64ColumnWriter(cw) => {
-                    let v: Vec<i64> = present
-                        .map(|c| c.parse().map_err(|_| bad(c)))
-                        .collect::<Result<_, _>>()?;
-                    cw.write_batch(&v, Some(&def), None).map_err(pq)?;
-                }
-                ColumnWriter::DoubleColumnWriter(cw) => {
-                    let v: Vec<f64> = present
-                        .map(|c| c.parse().map_err(|_| bad(c)))
-                        .collect::<Result<_, _>>()?;
-                    cw.write_batch(&v, Some(&def), None).map_err(pq)?;
-                }
-                ColumnWriter::BoolColumnWriter(cw) => {
-                    let v: Vec<bool> = present
-                        .map(|c| c.parse().map_err(|_| bad(c)))
-                        .collect::<Result<_, _>>()?;
-                    cw.write_batch(&v, Some(&def), None).map_err(pq)?;
-                }
-                ColumnWriter::ByteArrayColumnWriter(cw) => {
-                    let v: Vec<ByteArray> = present.map(|c| ByteArray::from(*c)).collect();
-                    cw.write_batch(&v, Some(&def), None).map_err(pq)?;
-                }
-                _ => unreachable!("only the four types above are in the schema"),
-            }
-            col.close().map_err(pq)?;
-            k += 1;
+impl SweepOutput {
+    /// Checks, before any work, that `out` can be written: its directory exists, it is not
+    /// finished work (unless `resume`), and Parquet output is built in.
+    pub fn new(out: &Path, resume: bool) -> Result<SweepOutput, SweepError> {
+        let field = format!("--out {}", out.display());
+        let parquet = out.extension().is_some_and(|e| e == "parquet");
+        if parquet && !cfg!(feature = "parquet") {
+            return Err(invalid(
+                &field,
+                "Parquet output needs the `parquet` feature (cargo build --release -p \
+                 dogfight-cli --features parquet); or write CSV",
+            ));
         }
-        rg.close().map_err(pq)?;
+        let o = if parquet {
+            let mut j = out.as_os_str().to_owned();
+            j.push(".rows.csv");
+            SweepOutput {
+                journal: PathBuf::from(j),
+                parquet: Some(out.to_path_buf()),
+            }
+        } else {
+            SweepOutput {
+                journal: out.to_path_buf(),
+                parquet: None,
+            }
+        };
+        if o.parquet.as_ref().is_some_and(|p| p.exists()) && !resume {
+            return Err(invalid(&field, "exists already: remove it first"));
+        }
+        let journal = &o.journal;
+        let field = format!("--out {}", journal.display());
+        if let Some(dir) = journal.parent().filter(|d| !d.as_os_str().is_empty()) {
+            if !dir.is_dir() {
+                let why = format!("the directory {} does not exist", dir.display());
+                return Err(invalid(&field, why));
+            }
+        }
+        if journal.exists() && !resume {
+            return Err(invalid(
+                &field,
+                "exists already: --resume continues it, or remove it first",
+            ));
+        }
+        Ok(o)
     }
-    w.close().map_err(pq)?;
-    std::fs::rename(&tmp, out).map_err(|e| io_err(out, e))?;
-    Ok(rows.len() as u64)
+
+    /// True when a Parquet sweep is already complete (nothing to do on `--resume`).
+    pub fn done(&self) -> bool {
+        self.parquet
+            .as_ref()
+            .is_some_and(|p| p.exists() && !self.journal.exists())
+    }
+
+    /// Converts the finished journal to Parquet and removes it, if Parquet was asked for;
+    /// returns the Parquet file.
+    pub fn finish(&self) -> Result<Option<&Path>, SweepError> {
+        #[cfg(feature = "parquet")]
+        if let Some(p) = &self.parquet {
+            csv_to_parquet(&self.journal, p)?;
+            std::fs::remove_file(&self.journal).map_err(|e| io_err(&self.journal, e))?;
+            return Ok(Some(p));
+        }
+        Ok(None)
+    }
 }

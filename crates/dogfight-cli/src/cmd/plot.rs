@@ -3,10 +3,10 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::Context;
 use dogfight_io::plot::{self, Axes, PlotError, PlotOptions, Space};
 
-use crate::usage;
+use crate::error::{CliError, Result};
 
 /// Arguments of `plot`.
 #[derive(clap::Args)]
@@ -48,8 +48,14 @@ enum Format {
 
 /// Runs `dogfight plot`.
 pub fn run(a: PlotArgs) -> Result<()> {
-    let space: Space = a.space.parse().map_err(|e| usage(format!("--{e}")))?;
-    let axes: Axes = a.axes.parse().map_err(|e| usage(format!("--{e}")))?;
+    let space: Space = a
+        .space
+        .parse()
+        .map_err(|e| CliError::usage(format!("--{e}")))?;
+    let axes: Axes = a
+        .axes
+        .parse()
+        .map_err(|e| CliError::usage(format!("--{e}")))?;
     let d = PlotOptions::default();
     let mut labels = Vec::with_capacity(a.labels.len());
     for l in &a.labels {
@@ -58,7 +64,7 @@ pub fn run(a: PlotArgs) -> Result<()> {
                 labels.push((k.trim().to_string(), v.trim().to_string()))
             }
             _ => {
-                return Err(usage(format!(
+                return Err(CliError::usage(format!(
                     "--label: '{l}' is not KEY=VALUE (e.g. --label S1=1200)"
                 )))
             }
@@ -74,7 +80,8 @@ pub fn run(a: PlotArgs) -> Result<()> {
         capture_radius: a.capture_radius.unwrap_or(d.capture_radius),
         drop_interval: d.drop_interval,
     };
-    opts.validate().map_err(|e| usage(format!("--{e}")))?;
+    opts.validate()
+        .map_err(|e| CliError::usage(format!("--{e}")))?;
     let out = match &a.out {
         Some(p) => p.clone(),
         None => default_out(&a.file, space),
@@ -83,20 +90,22 @@ pub fn run(a: PlotArgs) -> Result<()> {
         Some(e) if e.eq_ignore_ascii_case("svg") => Format::Svg,
         Some(e) if e.eq_ignore_ascii_case("png") => Format::Png,
         _ => {
-            return Err(usage(format!(
+            return Err(CliError::usage(format!(
                 "--out: '{}' does not end in .svg or .png",
                 out.display()
             )))
         }
     };
-    let traj = plot::read_trajectory_csv(&a.file).map_err(usage)?;
+    let traj = plot::read_trajectory_csv(&a.file).map_err(CliError::usage)?;
     let svg = plot::render_svg(&traj, &opts);
     let bytes = match format {
         Format::Svg => svg.into_bytes(),
         Format::Png => match plot::render_png(&svg) {
             Ok(b) => b,
-            Err(e @ PlotError::PngUnsupported) => return Err(usage(format!("--out: {e}"))),
-            Err(e) => return Err(e).with_context(|| format!("--out {}", out.display())),
+            Err(e @ PlotError::PngUnsupported) => {
+                return Err(CliError::usage(format!("--out: {e}")))
+            }
+            Err(e) => Err(e).with_context(|| format!("--out {}", out.display()))?,
         },
     };
     std::fs::write(&out, bytes).with_context(|| format!("--out {}", out.display()))?;

@@ -1,0 +1,376 @@
+//! `dogfight sweep backward|engage`: many trajectories, one summary row each, written in
+//! index order to a resumable CSV (see `dogfight_io::sweep`), on several threads, optionally
+//! one shard of the whole. Both commands go through one skeleton, [`run_sweep`].
+
+use std::io::IsTerminal;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use dogfight_core::model::{AnyModel, SpeedsFrom, Standard};
+use dogfight_core::solve::engage::{self, EngageProblem, EngageSolution};
+use dogfight_core::sweep::{self, BackwardSummary, Design, Draw};
+use dogfight_core::{with_model, Flight};
+use dogfight_io::sweep::{
+    design, fill, law_pairs, pair_stats, summary_table, EngageStarts, FileStart, Journal,
+    SweepOutput,
+};
+use dogfight_io::table::{self, BackwardSweepRow, EngageSweepRow};
+use dogfight_io::{Overrides, Scenario, SweepJob};
+use serde::Serialize;
+use serde_json::{json, Value};
+
+use crate::cmd::Laws;
+use crate::error::{CliError, Result};
+
+#[derive(clap::Subcommand)]
+pub enum SweepCommand {
+    /// Backward minimax trajectories over a grid or random draws of S1..S7: one row each
+    /// (S1..S7, duration reached, stop reason, both start states, invariants).
+    Backward(BackwardSweepArgs),
+    /// Monte Carlo engagements of feedback laws: one row per start and strategy pair
+    /// (initial state, outcome, capture time, minimum range), and a summary table.
+    Engage(EngageSweepArgs),
+}
+
+/// What every sweep shares.
+#[derive(clap::Args, Clone)]
+pub struct Common {
+    /// Output CSV (rows in index order; a sidecar FILE.meta.json describes the sweep), or
+    /// FILE.parquet (with the `parquet` feature; the rows are journaled to FILE.parquet.rows.csv
+    /// while the sweep runs and converted when it completes).
+    #[arg(long)]
+    out: PathBuf,
+    /// Rows drawn at random on the usable part of the ranges.
+    #[arg(long, value_name = "N")]
+    random: Option<u64>,
+    /// Seed of --random.
+    #[arg(long, value_name = "K", default_value_t = 1)]
+    seed: u64,
+    /// TOML file of ranges: s1 = [min, max] ... s7 = [min, max] (ft/s, rad); the rest keep
+    /// the defaults (S1, S5 700..1400 ft/s; S2, S3, S6 +-0.3 rad; S4, S7 +-0.5 rad).
+    #[arg(long, value_name = "FILE")]
+    ranges: Option<PathBuf>,
+    /// Scenario TOML for the game and aircraft constants, integrator and limits.
+    #[arg(long)]
+    scenario: Option<PathBuf>,
+    /// C_Lmax of both aircraft (default 0.75).
+    #[arg(long, allow_hyphen_values = true)]
+    clmax: Option<f64>,
+    /// standard, zero-g or vectogram.
+    #[arg(long, default_value = "standard")]
+    model: String,
+    /// Worker threads (default: all cores). The rows do not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Compute only slice i of n (0-based), e.g. a job array's task index: --shard 3/16.
+    #[arg(long, value_name = "i/n")]
+    shard: Option<String>,
+    /// Continue an interrupted sweep's --out file.
+    #[arg(long)]
+    resume: bool,
+}
+
+#[derive(clap::Args)]
+pub struct BackwardSweepArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Grid over the ranges: s1=4,s4=11 (parameters not named sit mid-range).
+    #[arg(long, value_name = "SPEC")]
+    grid: Option<String>,
+    /// Seconds of backward integration.
+    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+    duration: f64,
+}
+
+#[derive(clap::Args)]
+pub struct EngageSweepArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Pursuer laws, comma-separated (every pursuer meets every evader).
+    #[arg(long, value_delimiter = ',', required = true)]
+    pursuer: Vec<String>,
+    /// Evader laws, comma-separated.
+    #[arg(long, value_delimiter = ',', required = true)]
+    evader: Vec<String>,
+    /// Start states from a CSV with columns p_x,p_y,p_z,p_v,p_gamma,p_chi,e_x,...,e_chi
+    /// instead of --random; from a `sweep backward` file its s1..s7, duration (the minimax
+    /// Value of the start) and stop are carried into the rows.
+    #[arg(long, value_name = "FILE")]
+    from: Option<PathBuf>,
+    /// With --random: each start is drawn by integrating backward from random S1..S7 for a
+    /// random duration in MIN:MAX seconds (its open-loop minimax Value).
+    #[arg(long, default_value = "2:12", value_name = "MIN:MAX")]
+    durations: String,
+    /// Seconds between control updates.
+    #[arg(long, allow_hyphen_values = true)]
+    dt: Option<f64>,
+    /// Longest engagement, s.
+    #[arg(long, allow_hyphen_values = true)]
+    max_time: Option<f64>,
+}
+
+/// Runs `dogfight sweep ...`.
+pub fn run(cmd: &SweepCommand) -> Result<()> {
+    match cmd {
+        SweepCommand::Backward(a) => backward(a),
+        SweepCommand::Engage(a) => engage(a),
+    }
+}
+
+/// Everything validated before any work starts.
+struct Plan {
+    job: SweepJob,
+    scenario_text: String,
+    threads: usize,
+    output: SweepOutput,
+}
+
+impl Common {
+    fn overrides(&self) -> Overrides {
+        Overrides {
+            model: Some(self.model.clone()),
+            clmax: self.clmax,
+            ranges: self.ranges.clone(),
+            shard: self.shard.clone(),
+            ..Overrides::default()
+        }
+    }
+
+    fn plan(&self, o: &Overrides) -> Result<Plan> {
+        let (scenario, scenario_text) = match &self.scenario {
+            Some(p) => (
+                Scenario::from_file(p).map_err(CliError::usage)?,
+                std::fs::read_to_string(p).unwrap_or_default(),
+            ),
+            None => (Scenario::default(), String::new()),
+        };
+        let job = scenario.resolve_sweep(o).map_err(CliError::usage)?;
+        let threads = match self.threads {
+            Some(0) => return Err(CliError::usage("--threads: must be at least 1")),
+            Some(n) => n,
+            None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        };
+        let output = SweepOutput::new(&self.out, self.resume).map_err(CliError::usage)?;
+        Ok(Plan {
+            job,
+            scenario_text,
+            threads,
+            output,
+        })
+    }
+
+    fn design(&self, grid: Option<&str>) -> Result<Design> {
+        design(grid, self.random, self.seed).map_err(CliError::usage)
+    }
+}
+
+/// What one sweep is: its name, the settings beyond the common ones (both in its identity,
+/// checked on `--resume`), its number of rows and its row type.
+struct Sweep<'a> {
+    command: &'static str,
+    common: &'a Common,
+    plan: &'a Plan,
+    extra: Value,
+    len: u64,
+}
+
+/// The one sweep skeleton: the output, header and identity, the journal, its remaining rows
+/// (`row(i)`, on the plan's threads, in index order), the report (`done(journal, rows of
+/// this shard, rows computed by this run)`) and the Parquet conversion.
+fn run_sweep<R: Serialize + Default>(
+    s: Sweep<'_>,
+    row: impl Fn(u64) -> R + Sync,
+    done: impl FnOnce(&Path, Range<u64>, u64) -> Result<()>,
+) -> Result<()> {
+    let (c, plan) = (s.common, s.plan);
+    if plan.output.done() {
+        eprintln!("{}: complete", c.out.display());
+        return Ok(());
+    }
+    let header = table::header::<R>();
+    let job = &plan.job;
+    let identity = json!({
+        "command": s.command,
+        "version": env!("CARGO_PKG_VERSION"),
+        "model": job.model.to_string(),
+        "random": c.random,
+        "seed": c.seed,
+        "ranges": { "lo": job.ranges.lo, "hi": job.ranges.hi },
+        "scenario": plan.scenario_text,
+        "clmax": c.clmax,
+        "shard": [job.shard.index, job.shard.count],
+        "columns": header,
+        "extra": s.extra,
+    });
+    let rows = job.shard.rows(s.len);
+    let journal_path = &plan.output.journal;
+    let mut journal = Journal::open(journal_path, &header, identity, rows.clone(), c.resume)
+        .map_err(CliError::usage)?;
+    let fresh = rows.end - journal.remaining().start;
+    fill_with_progress(&mut journal, plan.threads, |i| table::line(&row(i)))?;
+    journal.finish().map_err(CliError::usage)?;
+    done(journal_path, rows, fresh)?;
+    if let Some(p) = plan.output.finish().map_err(anyhow::Error::from)? {
+        eprintln!("converted to {}", p.display());
+    }
+    Ok(())
+}
+
+/// Fills the journal with a progress bar on a terminal, quiet otherwise.
+fn fill_with_progress<F>(journal: &mut Journal, threads: usize, row: F) -> Result<()>
+where
+    F: Fn(u64) -> String + Sync,
+{
+    let rest = journal.remaining();
+    let bar = if std::io::stderr().is_terminal() {
+        let b = indicatif::ProgressBar::new(rest.end - rest.start);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} rows  {rate}  ETA {eta}")
+                .expect("template")
+                .with_key(
+                    "rate",
+                    |s: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+                        let _ = write!(w, "{:.0} rows/s", s.per_sec());
+                    },
+                ),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    // Chunks of about 0.05-0.2 s of work: little is lost to an interruption.
+    let chunk = 64 * threads as u64;
+    fill(journal, threads, chunk, row, |n| bar.inc(n)).map_err(anyhow::Error::from)?;
+    bar.finish_and_clear();
+    Ok(())
+}
+
+/// One backward summary; the model's zero-g speeds and vectogram forces come from the row's
+/// terminal state, as in `dogfight backward`.
+fn summarise(job: &SweepJob, draw: Draw, duration: f64) -> BackwardSummary {
+    let r = job.params.capture_radius;
+    let model = match draw {
+        Draw::Usable(t) => job
+            .model
+            .build(&job.params, SpeedsFrom::Terminal(&t.terminal_state(r))),
+        // Not integrated: `backward_summary` reports the draw without using a model.
+        Draw::NotUsable(_) | Draw::NoUsableDraw => AnyModel::Standard(Standard::new(&job.params)),
+    };
+    with_model!(model, m => {
+        sweep::backward_summary(|_| m.clone(), draw, r, duration, &job.options)
+    })
+}
+
+fn backward(a: &BackwardSweepArgs) -> Result<()> {
+    let c = &a.common;
+    let plan = c.plan(&c.overrides())?;
+    if !(a.duration.is_finite() && a.duration > 0.0) {
+        return Err(CliError::usage(format!(
+            "--duration: must be a positive number of seconds, got {}",
+            a.duration
+        )));
+    }
+    let d = c.design(a.grid.as_deref())?;
+    let job = &plan.job;
+    let spec = Sweep {
+        command: "sweep backward",
+        common: c,
+        plan: &plan,
+        extra: json!({ "grid": a.grid, "duration": a.duration }),
+        len: d.len(),
+    };
+    let r = job.params.capture_radius;
+    run_sweep(
+        spec,
+        |i| BackwardSweepRow::new(i, &summarise(job, d.draw(&job.ranges, i, r), a.duration)),
+        |journal, rows, fresh| {
+            eprintln!(
+                "wrote rows {}..{} of {} ({fresh} this run) to {}",
+                rows.start,
+                rows.end,
+                d.len(),
+                journal.display()
+            );
+            Ok(())
+        },
+    )
+}
+
+fn engage(a: &EngageSweepArgs) -> Result<()> {
+    let c = &a.common;
+    let o = Overrides {
+        dt: a.dt,
+        max_time: a.max_time,
+        ..c.overrides()
+    };
+    let plan = c.plan(&o)?;
+    let job = &plan.job;
+    let pairs = law_pairs(&a.pursuer, &a.evader, job.model).map_err(CliError::usage)?;
+    let starts = EngageStarts::resolve(a.from.as_deref(), c.random, c.seed, &a.durations)
+        .map_err(CliError::usage)?;
+    let opts = &job.engage;
+    let spec = Sweep {
+        command: "sweep engage",
+        common: c,
+        plan: &plan,
+        extra: json!({
+            "pairs": pairs, "from": a.from.as_ref().map(|p| p.display().to_string()),
+            "durations": a.durations, "dt": opts.dt, "max_time": opts.max_time,
+        }),
+        len: starts.len() * pairs.len() as u64,
+    };
+    let np = pairs.len() as u64;
+    let r = job.params.capture_radius;
+    let row = |k: u64| {
+        let (i, (pn, en)) = (k / np, &pairs[(k % np) as usize]);
+        let mut row = EngageSweepRow {
+            index: k,
+            start: i,
+            pursuer: pn.clone(),
+            evader: en.clone(),
+            ..Default::default()
+        };
+        let start = match &starts {
+            EngageStarts::Backward { design, lo, hi } => {
+                let draw = design.draw(&job.ranges, i, r);
+                let t = sweep::uniform_for_row(c.seed, i, *lo, *hi);
+                &FileStart::from(&summarise(job, draw, t))
+            }
+            EngageStarts::File(v) => &v[i as usize],
+        };
+        row.set_terminal(start.terminal.map(|t| t.to_array()));
+        row.minimax_duration = start.duration;
+        row.backward_stop = start.stop.clone();
+        row.set_start(start.flights.as_ref());
+        match start.flights {
+            None => row.outcome = "no_start".into(),
+            // The zero-g speeds and vectogram forces of an engagement are the start's.
+            Some(f) => with_model!(job.model.build(&job.params, SpeedsFrom::Start(&f)), m => {
+                match play(m, f, job, [pn, en]) {
+                    Ok(sol) => row.set_flown(&sol),
+                    Err(why) => row.outcome = why,
+                }
+            }),
+        }
+        row
+    };
+    run_sweep(spec, row, |journal, _, _| {
+        let stats = pair_stats(journal, &pairs).map_err(anyhow::Error::from)?;
+        print!("{}", summary_table(&pairs, &stats));
+        Ok(())
+    })
+}
+
+/// One engagement of the laws `names` from `f`, or why it was not flown.
+fn play<const N: usize, M: Laws<N>>(
+    model: M,
+    f: [Flight; 2],
+    job: &SweepJob,
+    names: [&str; 2],
+) -> std::result::Result<EngageSolution<N>, String> {
+    let problem = EngageProblem::new(model, f, job.params.capture_radius, job.engage)
+        .map_err(|_| "invalid_start".to_string())?;
+    let mut p = M::law(names[0], "pursuer").map_err(|e| e.to_string())?;
+    let mut e = M::law(names[1], "evader").map_err(|e| e.to_string())?;
+    Ok(engage::simulate(&problem, p.as_mut(), e.as_mut()))
+}

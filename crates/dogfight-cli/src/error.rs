@@ -1,0 +1,100 @@
+//! The command line's errors and their exit codes: 2 for bad input (found before any work
+//! starts), 1 for a failure while running or a command that found no answer.
+
+use std::fmt;
+
+/// Why a command failed.
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad input: a flag, a file or a value out of range (exit 2).
+    Usage(String),
+    /// The command ran and printed its answer, and there is none (exit 1). For `solve`, which
+    /// still has its own type until it moves to `cmd/`.
+    #[allow(dead_code)]
+    NoSolution(String),
+    /// Something failed while running, e.g. writing a file (exit 1).
+    Failure(anyhow::Error),
+}
+
+/// A command's result.
+pub type Result<T> = std::result::Result<T, CliError>;
+
+impl CliError {
+    /// A usage error with this message.
+    pub fn usage(e: impl fmt::Display) -> CliError {
+        CliError::Usage(e.to_string())
+    }
+
+    /// The process exit code.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Usage(_) => 2,
+            CliError::NoSolution(_) | CliError::Failure(_) => 1,
+        }
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CliError::Usage(m) | CliError::NoSolution(m) => f.write_str(m),
+            CliError::Failure(e) => write!(f, "{e:#}"),
+        }
+    }
+}
+
+impl std::error::Error for CliError {}
+
+/// An `anyhow` error keeps its kind when it wraps a `CliError` (under any context), and its
+/// whole message either way.
+impl From<anyhow::Error> for CliError {
+    fn from(e: anyhow::Error) -> CliError {
+        match e.downcast_ref::<CliError>() {
+            Some(CliError::Usage(_)) => CliError::Usage(format!("{e:#}")),
+            Some(CliError::NoSolution(_)) => CliError::NoSolution(format!("{e:#}")),
+            _ => CliError::Failure(e),
+        }
+    }
+}
+
+macro_rules! failure_from {
+    ($($t:ty),*) => {$(
+        impl From<$t> for CliError {
+            fn from(e: $t) -> CliError {
+                CliError::Failure(e.into())
+            }
+        }
+    )*};
+}
+failure_from!(std::io::Error, serde_json::Error, csv::Error);
+
+/// A usage error as an `anyhow::Error`, for the commands that still return `anyhow::Result`
+/// (`reproduce`, `solve`, `capture-region`); to go once they return [`Result`].
+pub(crate) fn usage(e: impl fmt::Display) -> anyhow::Error {
+    anyhow::Error::new(CliError::usage(e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use anyhow::Context;
+
+    #[test]
+    fn exit_codes_survive_anyhow_and_context() {
+        let e: anyhow::Result<()> = Err(usage("terminal.s2: not a number"));
+        let e = CliError::from(e.context("--scenario x.toml").unwrap_err());
+        assert_eq!(e.exit_code(), 2);
+        assert_eq!(
+            e.to_string(),
+            "--scenario x.toml: terminal.s2: not a number"
+        );
+        let e = CliError::from(anyhow::anyhow!("disk full").context("writing out.csv"));
+        assert_eq!(e.exit_code(), 1);
+        assert_eq!(e.to_string(), "writing out.csv: disk full");
+        let e = CliError::from(anyhow::Error::new(CliError::NoSolution(
+            "no solution".into(),
+        )));
+        assert_eq!(e.exit_code(), 1);
+        assert!(matches!(e, CliError::NoSolution(_)));
+    }
+}
