@@ -57,16 +57,11 @@ impl From<anyhow::Error> for CliError {
     }
 }
 
-macro_rules! failure_from {
-    ($($t:ty),*) => {$(
-        impl From<$t> for CliError {
-            fn from(e: $t) -> CliError {
-                CliError::Failure(e.into())
-            }
-        }
-    )*};
+impl From<serde_json::Error> for CliError {
+    fn from(e: serde_json::Error) -> CliError {
+        CliError::Failure(e.into())
+    }
 }
-failure_from!(std::io::Error, serde_json::Error, csv::Error);
 
 /// A usage error as an `anyhow::Error`, for the commands that still return `anyhow::Result`
 /// (`reproduce`, `solve`, `capture-region`); to go once they return [`Result`].

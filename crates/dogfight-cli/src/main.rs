@@ -85,7 +85,7 @@ fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Backward(a) => cmd::backward::run(&a.job()?, &a.out).map(drop),
         Command::Runs(a) => cmd::runs::run(&a, &a.jobs()?),
         Command::Simulate(a) => cmd::simulate::run(&a.job()?, &a.out, a.fallback_columns),
-        Command::Plot(a) => cmd::plot::run(a),
+        Command::Plot(a) => cmd::plot::run(&a.job()?),
         Command::Sweep(c) => cmd::sweep::run(&c),
         Command::Reproduce(a) => Ok(reproduce::run(a)?),
         Command::CaptureRegion(a) => Ok(capture_region::run(a)?),

@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use dogfight_core::model::{AnyModel, ModelKind, SpeedsFrom};
-use dogfight_core::solve::backward::Limits;
+use dogfight_core::solve::backward::{BackwardOptions, Limits, Record};
 use dogfight_core::solve::engage::EngageOptions;
 use dogfight_core::strategy;
 use dogfight_core::{Error, Flight, GameParams, TerminalParams, TerminalState};
@@ -171,10 +171,16 @@ impl EngageJob {
         }
     }
 
-    /// For an `open-loop` law: the terminal state and duration of the backward run to replay
-    /// (both known: checked when the job was built).
-    pub fn replay(&self) -> Option<(TerminalState, f64)> {
-        Some((self.terminal_state()?, self.duration?))
+    /// For an `open-loop` law: the terminal state, duration and options of the backward run
+    /// it replays (both known: checked when the job was built), recorded every 0.01 s and
+    /// through the capture sphere so that the replay covers the whole engagement.
+    pub fn replay(&self) -> Option<(TerminalState, f64, BackwardOptions)> {
+        let opts = BackwardOptions {
+            record: Record::Every(0.01),
+            through_capture_sphere: true,
+            ..BackwardOptions::default()
+        };
+        Some((self.terminal_state()?, self.duration?, opts))
     }
 }
 
@@ -350,6 +356,7 @@ mod tests {
             .resolve_engage(&laws(["open-loop", "open-loop"]))
             .unwrap();
         assert_eq!(job.replay().map(|r| r.1), Some(10.0));
+        assert_eq!(job.replay().map(|r| r.2.record), Some(Record::Every(0.01)));
         let e = i.resolve_engage(&Overrides::default()).unwrap_err();
         assert!(e.to_string().contains("--pursuer NAME"), "{e}");
     }

@@ -65,6 +65,7 @@ use dogfight_core::solve::engage::EngageOptions;
 use dogfight_core::{Aircraft, Error, Flight, GameParams, TerminalParams, TerminalState};
 
 use crate::acmi::{AcmiError, AcmiOptions};
+use crate::plot::{PlotError, PlotOptions, Space};
 use serde::Deserialize;
 
 /// Why a scenario could not be read.
@@ -235,7 +236,7 @@ pub struct LimitsSection {
 /// nothing validated. Each one given wins over the scenario file. [`Scenario::resolve_backward`],
 /// [`Initial::resolve_engage`](crate::initial::Initial::resolve_engage),
 /// [`Initial::resolve_solve`](crate::initial::Initial::resolve_solve) and
-/// [`Scenario::resolve_sweep`] merge them with the file (through [`Scenario::params_with`] and
+/// [`SweepJob::resolve`](crate::sweep::SweepJob::resolve) merge them with the file (through [`Scenario::params_with`] and
 /// [`Scenario::engage_options_with`], the only places where flags meet the file) and validate
 /// the result into a job, once, before any work. No command edits a [`Scenario`].
 #[derive(Debug, Clone, Default)]
@@ -266,6 +267,16 @@ pub struct Overrides {
     pub ranges: Option<PathBuf>,
     /// `--shard i/n` of a sweep.
     pub shard: Option<String>,
+    /// `--random N` of a sweep.
+    pub random: Option<u64>,
+    /// `--seed` of a sweep (default 1).
+    pub seed: Option<u64>,
+    /// `--threads` of a sweep.
+    pub threads: Option<usize>,
+    /// `--out` of a sweep.
+    pub out: Option<PathBuf>,
+    /// `--resume` of a sweep.
+    pub resume: bool,
     /// `--acmi` and its reference point.
     pub acmi: AcmiOverrides,
 }
@@ -321,6 +332,97 @@ impl AcmiOverrides {
                 "--acmi-latitude/--acmi-longitude/--acmi-altitude need --acmi FILE",
             )),
         }
+    }
+}
+
+/// `dogfight plot`'s flags as parsed.
+#[derive(Debug, Clone, Default)]
+pub struct PlotOverrides {
+    /// The CSV of `backward --csv` or `simulate --csv`.
+    pub file: PathBuf,
+    /// `--out`: .svg or .png (default beside `file`, `FILE_real.svg` or `FILE_relative.svg`).
+    pub out: Option<PathBuf>,
+    /// `--space`: real or relative.
+    pub space: String,
+    /// `--axes`: equal or fill.
+    pub axes: String,
+    /// `--azimuth`, degrees.
+    pub azimuth_deg: Option<f64>,
+    /// `--elevation`, degrees.
+    pub elevation_deg: Option<f64>,
+    /// `--title`.
+    pub title: Option<String>,
+    /// `--label KEY=VALUE`, each.
+    pub labels: Vec<String>,
+    /// `--capture-radius`, ft.
+    pub capture_radius: Option<f64>,
+}
+
+/// A validated figure: the CSV to read, the file to write and how to draw it.
+#[derive(Debug, Clone)]
+pub struct PlotJob {
+    /// The CSV.
+    pub file: PathBuf,
+    /// The figure's file.
+    pub out: PathBuf,
+    /// PNG (else SVG), from `out`'s extension.
+    pub png: bool,
+    /// The drawing options.
+    pub options: PlotOptions,
+}
+
+impl PlotOverrides {
+    /// Validates the flags into a figure job; errors name the flag.
+    pub fn resolve(&self) -> Result<PlotJob, PlotError> {
+        let flag = |e: PlotError| PlotError::Option(format!("--{e}"));
+        let space: Space = self.space.parse().map_err(flag)?;
+        let mut labels = Vec::with_capacity(self.labels.len());
+        for l in &self.labels {
+            match l.split_once('=') {
+                Some((k, v)) if !k.trim().is_empty() => {
+                    labels.push((k.trim().to_string(), v.trim().to_string()))
+                }
+                _ => {
+                    return Err(PlotError::Option(format!(
+                        "--label: '{l}' is not KEY=VALUE (e.g. --label S1=1200)"
+                    )))
+                }
+            }
+        }
+        let d = PlotOptions::default();
+        let options = PlotOptions {
+            space,
+            azimuth_deg: self.azimuth_deg.unwrap_or(d.azimuth_deg),
+            elevation_deg: self.elevation_deg.unwrap_or(d.elevation_deg),
+            title: self.title.clone(),
+            labels,
+            axes: self.axes.parse().map_err(flag)?,
+            capture_radius: self.capture_radius.unwrap_or(d.capture_radius),
+            ..d
+        };
+        options.validate().map_err(flag)?;
+        let out = self.out.clone().unwrap_or_else(|| {
+            let stem = self.file.file_stem().map(|s| s.to_string_lossy());
+            let stem = stem.unwrap_or_else(|| "plot".into());
+            self.file
+                .with_file_name(format!("{stem}_{}.svg", space.name()))
+        });
+        let png = match out.extension().and_then(|e| e.to_str()) {
+            Some(e) if e.eq_ignore_ascii_case("svg") => false,
+            Some(e) if e.eq_ignore_ascii_case("png") => true,
+            _ => {
+                return Err(PlotError::Option(format!(
+                    "--out: '{}' does not end in .svg or .png",
+                    out.display()
+                )))
+            }
+        };
+        Ok(PlotJob {
+            file: self.file.clone(),
+            out,
+            png,
+            options,
+        })
     }
 }
 

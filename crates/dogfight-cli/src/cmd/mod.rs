@@ -42,22 +42,19 @@ pub trait Laws<const N: usize>: Model<N> + 'static {
     fn law(name: &str, field: &str) -> std::result::Result<Law<Self, N>, dogfight_core::Error>;
 }
 
-impl Laws<6> for Standard {
-    fn law(name: &str, field: &str) -> std::result::Result<Law<Self, 6>, dogfight_core::Error> {
-        strategy::standard_law(name, field)
-    }
+macro_rules! laws {
+    ($($model:ty, $n:literal => $factory:path;)*) => {$(
+        impl Laws<$n> for $model {
+            fn law(name: &str, field: &str) -> std::result::Result<Law<Self, $n>, dogfight_core::Error> {
+                $factory(name, field)
+            }
+        }
+    )*};
 }
-
-impl Laws<5> for ZeroG {
-    fn law(name: &str, field: &str) -> std::result::Result<Law<Self, 5>, dogfight_core::Error> {
-        strategy::zero_g_law(name, field)
-    }
-}
-
-impl Laws<6> for Vectogram {
-    fn law(name: &str, field: &str) -> std::result::Result<Law<Self, 6>, dogfight_core::Error> {
-        strategy::vectogram_law(name, field)
-    }
+laws! {
+    Standard, 6 => strategy::standard_law;
+    ZeroG, 5 => strategy::zero_g_law;
+    Vectogram, 6 => strategy::vectogram_law;
 }
 
 /// `--help` of a law flag, from the registry: the names, and (long help) each with the

@@ -1,10 +1,11 @@
 //! `dogfight plot`: one figure in the style of the thesis's Appendix C from a CSV of
 //! `backward --csv` or `simulate --csv`, as SVG or PNG (see `dogfight_io::plot`).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::Context;
-use dogfight_io::plot::{self, Axes, PlotError, PlotOptions, Space};
+use dogfight_io::plot::{self, PlotError};
+use dogfight_io::scenario::{PlotJob, PlotOverrides};
 
 use crate::error::{CliError, Result};
 
@@ -40,67 +41,32 @@ pub struct PlotArgs {
     capture_radius: Option<f64>,
 }
 
-#[derive(Clone, Copy, PartialEq)]
-enum Format {
-    Svg,
-    Png,
+impl PlotArgs {
+    /// The flags, validated.
+    pub fn job(&self) -> Result<PlotJob> {
+        let o = PlotOverrides {
+            file: self.file.clone(),
+            out: self.out.clone(),
+            space: self.space.clone(),
+            axes: self.axes.clone(),
+            azimuth_deg: self.azimuth,
+            elevation_deg: self.elevation,
+            title: self.title.clone(),
+            labels: self.labels.clone(),
+            capture_radius: self.capture_radius,
+        };
+        o.resolve().map_err(CliError::usage)
+    }
 }
 
 /// Runs `dogfight plot`.
-pub fn run(a: PlotArgs) -> Result<()> {
-    let space: Space = a
-        .space
-        .parse()
-        .map_err(|e| CliError::usage(format!("--{e}")))?;
-    let axes: Axes = a
-        .axes
-        .parse()
-        .map_err(|e| CliError::usage(format!("--{e}")))?;
-    let d = PlotOptions::default();
-    let mut labels = Vec::with_capacity(a.labels.len());
-    for l in &a.labels {
-        match l.split_once('=') {
-            Some((k, v)) if !k.trim().is_empty() => {
-                labels.push((k.trim().to_string(), v.trim().to_string()))
-            }
-            _ => {
-                return Err(CliError::usage(format!(
-                    "--label: '{l}' is not KEY=VALUE (e.g. --label S1=1200)"
-                )))
-            }
-        }
-    }
-    let opts = PlotOptions {
-        space,
-        azimuth_deg: a.azimuth.unwrap_or(d.azimuth_deg),
-        elevation_deg: a.elevation.unwrap_or(d.elevation_deg),
-        title: a.title.clone(),
-        labels,
-        axes,
-        capture_radius: a.capture_radius.unwrap_or(d.capture_radius),
-        drop_interval: d.drop_interval,
-    };
-    opts.validate()
-        .map_err(|e| CliError::usage(format!("--{e}")))?;
-    let out = match &a.out {
-        Some(p) => p.clone(),
-        None => default_out(&a.file, space),
-    };
-    let format = match out.extension().and_then(|e| e.to_str()) {
-        Some(e) if e.eq_ignore_ascii_case("svg") => Format::Svg,
-        Some(e) if e.eq_ignore_ascii_case("png") => Format::Png,
-        _ => {
-            return Err(CliError::usage(format!(
-                "--out: '{}' does not end in .svg or .png",
-                out.display()
-            )))
-        }
-    };
-    let traj = plot::read_trajectory_csv(&a.file).map_err(CliError::usage)?;
-    let svg = plot::render_svg(&traj, &opts);
-    let bytes = match format {
-        Format::Svg => svg.into_bytes(),
-        Format::Png => match plot::render_png(&svg) {
+pub fn run(job: &PlotJob) -> Result<()> {
+    let traj = plot::read_trajectory_csv(&job.file).map_err(CliError::usage)?;
+    let svg = plot::render_svg(&traj, &job.options);
+    let out = &job.out;
+    let bytes = match job.png {
+        false => svg.into_bytes(),
+        true => match plot::render_png(&svg) {
             Ok(b) => b,
             Err(e @ PlotError::PngUnsupported) => {
                 return Err(CliError::usage(format!("--out: {e}")))
@@ -108,16 +74,7 @@ pub fn run(a: PlotArgs) -> Result<()> {
             Err(e) => Err(e).with_context(|| format!("--out {}", out.display()))?,
         },
     };
-    std::fs::write(&out, bytes).with_context(|| format!("--out {}", out.display()))?;
+    std::fs::write(out, bytes).with_context(|| format!("--out {}", out.display()))?;
     println!("wrote {}", out.display());
     Ok(())
-}
-
-/// FILE.csv -> FILE_real.svg (or FILE_relative.svg) in the same directory.
-fn default_out(file: &Path, space: Space) -> PathBuf {
-    let stem = file
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "plot".into());
-    file.with_file_name(format!("{stem}_{}.svg", space.name()))
 }

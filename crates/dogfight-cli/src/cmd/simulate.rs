@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record};
+use dogfight_core::solve::backward::{self, BackwardProblem};
 use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem, EngageSolution};
 use dogfight_core::strategy::open_loop::OpenLoop;
 use dogfight_core::with_model;
@@ -66,7 +66,6 @@ impl SimulateArgs {
     }
 }
 
-/// Runs `dogfight simulate`.
 /// Runs `dogfight simulate`; `fallbacks` adds the fallback columns to the CSV.
 pub fn run(job: &EngageJob, out: &OutputArgs, fallbacks: bool) -> Result<()> {
     with_model!(job.build_model(), m => fly(m, job, out, fallbacks))
@@ -84,18 +83,11 @@ fn fly<const N: usize, M: Laws<N>>(
     let mut laws: Vec<Law<M, N>> = Vec::with_capacity(2);
     for (name, field) in job.laws.iter().zip(["pursuer", "evader"]) {
         if name == "open-loop" {
-            let (terminal, duration) = job.replay().expect("checked by resolve_engage");
-            let opts = BackwardOptions {
-                record: Record::Every(0.01),
-                through_capture_sphere: true,
-                ..Default::default()
-            };
+            let (terminal, duration, opts) = job.replay().expect("checked by resolve_engage");
             let bp = BackwardProblem::new(model.clone(), terminal, r, duration, opts)
                 .map_err(CliError::usage)?;
-            laws.push(Box::new(OpenLoop::new(
-                model.clone(),
-                &backward::solve(&bp),
-            )));
+            let path = backward::solve(&bp);
+            laws.push(Box::new(OpenLoop::new(model.clone(), &path)));
         } else {
             laws.push(M::law(name, field).map_err(CliError::usage)?);
         }
@@ -125,11 +117,10 @@ fn write<const N: usize, M: Laws<N>>(
         let track = Track::from_engage(model, &label, [p, e], sol);
         write_acmi(path, opts, &[track], &title)?;
     }
+    let dt = job.options.dt;
     let line = match out.json {
-        true => {
-            serde_json::to_string_pretty(&output::engage_json(sol, M::NAME, p, e, job.options.dt))?
-        }
-        false => output::engage_summary(sol, M::NAME, p, e, job.options.dt),
+        true => serde_json::to_string_pretty(&output::engage_json(sol, M::NAME, p, e, dt))?,
+        false => output::engage_summary(sol, M::NAME, p, e, dt),
     };
     println!("{line}");
     Ok(())

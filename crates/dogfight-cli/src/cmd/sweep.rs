@@ -8,14 +8,13 @@ use std::path::{Path, PathBuf};
 
 use dogfight_core::model::{AnyModel, SpeedsFrom, Standard};
 use dogfight_core::solve::engage::{self, EngageProblem, EngageSolution};
-use dogfight_core::sweep::{self, BackwardSummary, Design, Draw};
+use dogfight_core::sweep::{self, BackwardSummary, Draw};
 use dogfight_core::{with_model, Flight};
 use dogfight_io::sweep::{
     design, fill, law_pairs, pair_stats, summary_table, EngageStarts, FileStart, Journal,
-    SweepOutput,
 };
-use dogfight_io::table::{self, BackwardSweepRow, EngageSweepRow};
-use dogfight_io::{Overrides, Scenario, SweepJob};
+use dogfight_io::table::{self, BackwardSweepRow};
+use dogfight_io::{Overrides, SweepJob};
 use serde::Serialize;
 use serde_json::{json, Value};
 
@@ -117,100 +116,54 @@ pub fn run(cmd: &SweepCommand) -> Result<()> {
     }
 }
 
-/// Everything validated before any work starts.
-struct Plan {
-    job: SweepJob,
-    scenario_text: String,
-    threads: usize,
-    output: SweepOutput,
-}
-
 impl Common {
-    fn overrides(&self) -> Overrides {
-        Overrides {
+    /// The flags, and the scenario file, validated.
+    fn job(&self, o: Overrides) -> Result<SweepJob> {
+        let o = Overrides {
             model: Some(self.model.clone()),
             clmax: self.clmax,
             ranges: self.ranges.clone(),
             shard: self.shard.clone(),
-            ..Overrides::default()
-        }
-    }
-
-    fn plan(&self, o: &Overrides) -> Result<Plan> {
-        let (scenario, scenario_text) = match &self.scenario {
-            Some(p) => (
-                Scenario::from_file(p).map_err(CliError::usage)?,
-                std::fs::read_to_string(p).unwrap_or_default(),
-            ),
-            None => (Scenario::default(), String::new()),
+            random: self.random,
+            seed: Some(self.seed),
+            threads: self.threads,
+            out: Some(self.out.clone()),
+            resume: self.resume,
+            ..o
         };
-        let job = scenario.resolve_sweep(o).map_err(CliError::usage)?;
-        let threads = match self.threads {
-            Some(0) => return Err(CliError::usage("--threads: must be at least 1")),
-            Some(n) => n,
-            None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        };
-        let output = SweepOutput::new(&self.out, self.resume).map_err(CliError::usage)?;
-        Ok(Plan {
-            job,
-            scenario_text,
-            threads,
-            output,
-        })
-    }
-
-    fn design(&self, grid: Option<&str>) -> Result<Design> {
-        design(grid, self.random, self.seed).map_err(CliError::usage)
+        SweepJob::resolve(self.scenario.as_deref(), &o).map_err(CliError::usage)
     }
 }
 
-/// What one sweep is: its name, the settings beyond the common ones (both in its identity,
-/// checked on `--resume`), its number of rows and its row type.
-struct Sweep<'a> {
-    command: &'static str,
-    common: &'a Common,
-    plan: &'a Plan,
-    extra: Value,
-    len: u64,
-}
-
-/// The one sweep skeleton: the output, header and identity, the journal, its remaining rows
+/// The one sweep skeleton: the output, header and identity (with the sweep's `command` and
+/// `extra` settings, checked on `--resume`), the journal, its remaining rows of `0..len`
 /// (`row(i)`, on the plan's threads, in index order), the report (`done(journal, rows of
 /// this shard, rows computed by this run)`) and the Parquet conversion.
 fn run_sweep<R: Serialize + Default>(
-    s: Sweep<'_>,
+    job: &SweepJob,
+    command: &str,
+    extra: Value,
+    len: u64,
     row: impl Fn(u64) -> R + Sync,
     done: impl FnOnce(&Path, Range<u64>, u64) -> Result<()>,
 ) -> Result<()> {
-    let (c, plan) = (s.common, s.plan);
-    if plan.output.done() {
-        eprintln!("{}: complete", c.out.display());
+    let output = &job.output;
+    if output.done() {
+        let out = output.parquet.as_ref().unwrap_or(&output.journal);
+        eprintln!("{}: complete", out.display());
         return Ok(());
     }
     let header = table::header::<R>();
-    let job = &plan.job;
-    let identity = json!({
-        "command": s.command,
-        "version": env!("CARGO_PKG_VERSION"),
-        "model": job.model.to_string(),
-        "random": c.random,
-        "seed": c.seed,
-        "ranges": { "lo": job.ranges.lo, "hi": job.ranges.hi },
-        "scenario": plan.scenario_text,
-        "clmax": c.clmax,
-        "shard": [job.shard.index, job.shard.count],
-        "columns": header,
-        "extra": s.extra,
-    });
-    let rows = job.shard.rows(s.len);
-    let journal_path = &plan.output.journal;
-    let mut journal = Journal::open(journal_path, &header, identity, rows.clone(), c.resume)
+    let identity = job.identity(command, &header, extra);
+    let rows = job.shard.rows(len);
+    let path = &output.journal;
+    let mut journal = Journal::open(path, &header, identity, rows.clone(), job.resume)
         .map_err(CliError::usage)?;
     let fresh = rows.end - journal.remaining().start;
-    fill_with_progress(&mut journal, plan.threads, |i| table::line(&row(i)))?;
+    fill_with_progress(&mut journal, job.threads, |i| table::line(&row(i)))?;
     journal.finish().map_err(CliError::usage)?;
-    done(journal_path, rows, fresh)?;
-    if let Some(p) = plan.output.finish().map_err(anyhow::Error::from)? {
+    done(path, rows, fresh)?;
+    if let Some(p) = output.finish().map_err(anyhow::Error::from)? {
         eprintln!("converted to {}", p.display());
     }
     Ok(())
@@ -222,22 +175,16 @@ where
     F: Fn(u64) -> String + Sync,
 {
     let rest = journal.remaining();
-    let bar = if std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(rest.end - rest.start);
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} rows  {rate}  ETA {eta}")
-                .expect("template")
-                .with_key(
-                    "rate",
-                    |s: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
-                        let _ = write!(w, "{:.0} rows/s", s.per_sec());
-                    },
-                ),
-        );
-        b
-    } else {
-        indicatif::ProgressBar::hidden()
+    let bar = match std::io::stderr().is_terminal() {
+        true => indicatif::ProgressBar::new(rest.end - rest.start),
+        false => indicatif::ProgressBar::hidden(),
     };
+    let rate = |s: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+        let _ = write!(w, "{:.0} rows/s", s.per_sec());
+    };
+    let style =
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} rows  {rate}  ETA {eta}");
+    bar.set_style(style.expect("template").with_key("rate", rate));
     // Chunks of about 0.05-0.2 s of work: little is lost to an interruption.
     let chunk = 64 * threads as u64;
     fill(journal, threads, chunk, row, |n| bar.inc(n)).map_err(anyhow::Error::from)?;
@@ -262,26 +209,21 @@ fn summarise(job: &SweepJob, draw: Draw, duration: f64) -> BackwardSummary {
 }
 
 fn backward(a: &BackwardSweepArgs) -> Result<()> {
-    let c = &a.common;
-    let plan = c.plan(&c.overrides())?;
+    let job = &a.common.job(Overrides::default())?;
     if !(a.duration.is_finite() && a.duration > 0.0) {
         return Err(CliError::usage(format!(
             "--duration: must be a positive number of seconds, got {}",
             a.duration
         )));
     }
-    let d = c.design(a.grid.as_deref())?;
-    let job = &plan.job;
-    let spec = Sweep {
-        command: "sweep backward",
-        common: c,
-        plan: &plan,
-        extra: json!({ "grid": a.grid, "duration": a.duration }),
-        len: d.len(),
-    };
+    let d = design(a.grid.as_deref(), job.random, job.seed).map_err(CliError::usage)?;
     let r = job.params.capture_radius;
+    let extra = json!({ "grid": a.grid, "duration": a.duration });
     run_sweep(
-        spec,
+        job,
+        "sweep backward",
+        extra,
+        d.len(),
         |i| BackwardSweepRow::new(i, &summarise(job, d.draw(&job.ranges, i, r), a.duration)),
         |journal, rows, fresh| {
             eprintln!(
@@ -297,51 +239,33 @@ fn backward(a: &BackwardSweepArgs) -> Result<()> {
 }
 
 fn engage(a: &EngageSweepArgs) -> Result<()> {
-    let c = &a.common;
     let o = Overrides {
         dt: a.dt,
         max_time: a.max_time,
-        ..c.overrides()
+        ..Overrides::default()
     };
-    let plan = c.plan(&o)?;
-    let job = &plan.job;
+    let job = &a.common.job(o)?;
     let pairs = law_pairs(&a.pursuer, &a.evader, job.model).map_err(CliError::usage)?;
-    let starts = EngageStarts::resolve(a.from.as_deref(), c.random, c.seed, &a.durations)
+    let starts = EngageStarts::resolve(a.from.as_deref(), job.random, job.seed, &a.durations)
         .map_err(CliError::usage)?;
     let opts = &job.engage;
-    let spec = Sweep {
-        command: "sweep engage",
-        common: c,
-        plan: &plan,
-        extra: json!({
-            "pairs": pairs, "from": a.from.as_ref().map(|p| p.display().to_string()),
-            "durations": a.durations, "dt": opts.dt, "max_time": opts.max_time,
-        }),
-        len: starts.len() * pairs.len() as u64,
-    };
+    let extra = json!({
+        "pairs": pairs, "from": a.from.as_ref().map(|p| p.display().to_string()),
+        "durations": a.durations, "dt": opts.dt, "max_time": opts.max_time,
+    });
     let np = pairs.len() as u64;
     let r = job.params.capture_radius;
     let row = |k: u64| {
         let (i, (pn, en)) = (k / np, &pairs[(k % np) as usize]);
-        let mut row = EngageSweepRow {
-            index: k,
-            start: i,
-            pursuer: pn.clone(),
-            evader: en.clone(),
-            ..Default::default()
-        };
         let start = match &starts {
             EngageStarts::Backward { design, lo, hi } => {
                 let draw = design.draw(&job.ranges, i, r);
-                let t = sweep::uniform_for_row(c.seed, i, *lo, *hi);
+                let t = sweep::uniform_for_row(job.seed, i, *lo, *hi);
                 &FileStart::from(&summarise(job, draw, t))
             }
             EngageStarts::File(v) => &v[i as usize],
         };
-        row.set_terminal(start.terminal.map(|t| t.to_array()));
-        row.minimax_duration = start.duration;
-        row.backward_stop = start.stop.clone();
-        row.set_start(start.flights.as_ref());
+        let mut row = start.row(k, i, pn, en);
         match start.flights {
             None => row.outcome = "no_start".into(),
             // The zero-g speeds and vectogram forces of an engagement are the start's.
@@ -354,7 +278,8 @@ fn engage(a: &EngageSweepArgs) -> Result<()> {
         }
         row
     };
-    run_sweep(spec, row, |journal, _, _| {
+    let len = starts.len() * pairs.len() as u64;
+    run_sweep(job, "sweep engage", extra, len, row, |journal, _, _| {
         let stats = pair_stats(journal, &pairs).map_err(anyhow::Error::from)?;
         print!("{}", summary_table(&pairs, &stats));
         Ok(())

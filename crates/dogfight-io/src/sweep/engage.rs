@@ -12,7 +12,7 @@ use dogfight_core::sweep::{BackwardSummary, Design};
 use dogfight_core::{Flight, TerminalParams};
 
 use super::{design, invalid, io_err, parse_durations, SweepError};
-use crate::table::{EngageSweepRow, StartRow, FLIGHT_COLUMNS};
+use crate::table::{header, EngageSweepRow, StartRow, FLIGHT_COLUMNS};
 
 /// Every pursuer of `pursuers` against every evader of `evaders`, each a law that fits
 /// `model` and needs no backward solution (not `open-loop`).
@@ -89,6 +89,25 @@ impl EngageStarts {
     }
 }
 
+impl FileStart {
+    /// Row `index` of an engagement sweep from this start (`start` is its index) with the
+    /// laws `pursuer` and `evader`: every column but the result's.
+    pub fn row(&self, index: u64, start: u64, pursuer: &str, evader: &str) -> EngageSweepRow {
+        let mut row = EngageSweepRow {
+            index,
+            start,
+            pursuer: pursuer.to_string(),
+            evader: evader.to_string(),
+            minimax_duration: self.duration,
+            backward_stop: self.stop.clone(),
+            ..Default::default()
+        };
+        row.set_terminal(self.terminal.map(|t| t.to_array()));
+        row.set_start(self.flights.as_ref());
+        row
+    }
+}
+
 impl From<&BackwardSummary> for FileStart {
     fn from(b: &BackwardSummary) -> FileStart {
         FileStart {
@@ -143,15 +162,21 @@ pub fn read_starts(path: &Path) -> Result<Vec<FileStart>, SweepError> {
             i.and_then(|i| rec.get(i)).unwrap_or("").to_string()
         };
         let row: StartRow = rec.deserialize(Some(&headers)).map_err(|e| {
-            let index = match e.kind() {
-                csv::ErrorKind::Deserialize { err, .. } => err.field(),
-                _ => None,
-            };
-            let name = index.and_then(|i| headers.get(i as usize)).unwrap_or("?");
-            bad(format!(
-                "line {line}, column {name}: '{}' is not a number",
-                cell(name)
-            ))
+            // The first numeric cell of the schema that does not parse is the culprit (csv
+            // does not report the field of a value's own parse error).
+            let numeric = |h: &&str| *h != "stop" && !cell(h).is_empty();
+            let name = header::<StartRow>()
+                .split(',')
+                .filter(numeric)
+                .find(|h| cell(h).parse::<f64>().is_err())
+                .map(str::to_string);
+            match name {
+                Some(n) => bad(format!(
+                    "line {line}, column {n}: '{}' is not a number",
+                    cell(&n)
+                )),
+                None => bad(format!("line {line}: {e}")),
+            }
         })?;
         let flights = row.start().map_err(|c| {
             bad(format!(
@@ -263,4 +288,89 @@ pub fn summary_table(pairs: &[(String, String)], stats: &[PairStats]) -> String 
         ));
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::table::{line, BackwardSweepRow};
+
+    fn file(text: &str) -> tempfile::NamedTempFile {
+        let mut f = tempfile::NamedTempFile::new().unwrap();
+        std::io::Write::write_all(&mut f, text.as_bytes()).unwrap();
+        f
+    }
+
+    #[test]
+    fn starts_read_back_what_a_backward_sweep_wrote() {
+        let f = Flight {
+            pos: [-9000.5, 1.0, 2.0],
+            speed: 1200.0,
+            gamma: 0.01,
+            chi: -0.2,
+        };
+        let mut a = BackwardSweepRow {
+            duration: 10.0,
+            stop: "completed".into(),
+            ..Default::default()
+        };
+        a.set_terminal(Some([1200.0, 0.1, 0.2, 0.3, 1100.0, 0.4, 0.5]));
+        a.set_start(Some(&[f, f]));
+        let b = BackwardSweepRow {
+            index: 1,
+            stop: "not_usable".into(),
+            ..Default::default()
+        };
+        let text = format!(
+            "{}\n{}\n{}\n",
+            header::<BackwardSweepRow>(),
+            line(&a),
+            line(&b)
+        );
+        let got = read_starts(file(&text).path()).unwrap();
+        assert_eq!(got[0].flights, Some([f, f]));
+        assert_eq!(got[0].terminal.map(|t| t.to_array()), a.terminal());
+        assert_eq!(
+            (got[0].duration, got[0].stop.as_str()),
+            (Some(10.0), "completed")
+        );
+        assert_eq!((got[1].flights, got[1].stop.as_str()), (None, "not_usable"));
+    }
+
+    #[test]
+    fn bad_starts_name_the_line_and_column() {
+        let head = FLIGHT_COLUMNS.join(",");
+        let row = "1,2,3,900,0,0,9000,0,0,800,0,0";
+        for (body, needle) in [
+            (row.replacen("900", "fast", 1), "line 2, column p_v: 'fast'"),
+            (row[..row.len() - 1].to_string(), "line 2, column e_chi: ''"),
+            (
+                row.replacen("9000", "inf", 1),
+                "line 2, column e_x: 'inf' is not a finite",
+            ),
+        ] {
+            let text = format!("{head}\n{body}\n");
+            let e = read_starts(file(&text).path()).unwrap_err().to_string();
+            assert!(e.contains(needle), "{e}");
+        }
+        let e = read_starts(file("p_x,p_y\n1,2\n").path()).unwrap_err();
+        assert!(e.to_string().contains("no column 'p_z'"), "{e}");
+        let e = read_starts(file(&format!("{head}\n")).path()).unwrap_err();
+        assert!(e.to_string().ends_with("no rows"), "{e}");
+    }
+
+    #[test]
+    fn pair_statistics_use_the_nearest_rank() {
+        let s = PairStats {
+            runs: 5,
+            capture_times: vec![1.0, 2.0, 3.0, 10.0],
+            excess: vec![0.5, -0.5],
+        };
+        assert_eq!(s.capture_rate(), 80.0);
+        assert_eq!(s.mean_capture_time(), Some(4.0));
+        assert_eq!(s.capture_time_quantile(0.5), Some(3.0)); // rank round(1.5) = 2
+        assert_eq!(s.capture_time_quantile(0.9), Some(10.0));
+        assert_eq!(s.mean_excess(), Some(0.0));
+        assert_eq!(PairStats::default().capture_time_quantile(0.5), None);
+    }
 }

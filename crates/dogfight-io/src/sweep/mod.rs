@@ -69,10 +69,13 @@ pub enum SweepError {
     /// A game, model or integrator setting is out of range.
     #[error(transparent)]
     Setting(#[from] dogfight_core::Error),
+    /// The scenario file cannot be read or is invalid.
+    #[error(transparent)]
+    Scenario(#[from] crate::scenario::ScenarioError),
 }
 
-/// A validated sweep: the model, constants and options every row uses, the ranges of S1..S7
-/// and this run's shard.
+/// A validated sweep: the model, constants and options every row uses, the ranges of S1..S7,
+/// this run's shard, threads and output, and what identifies the sweep on `--resume`.
 #[derive(Debug, Clone)]
 pub struct SweepJob {
     /// Which model (`--model`; the zero-g speeds and vectogram forces follow the rule of
@@ -89,14 +92,33 @@ pub struct SweepJob {
     pub ranges: TerminalRanges,
     /// `--shard`, else the whole.
     pub shard: Shard,
+    /// Where the rows go (checked before any work).
+    pub output: SweepOutput,
+    /// `--resume`: continue the output.
+    pub resume: bool,
+    /// Worker threads (`--threads`, else all cores); the rows do not depend on them.
+    pub threads: usize,
+    /// `--random` and `--seed`, as given.
+    pub random: Option<u64>,
+    /// The seed of `--random` (row i of a random design uses stream i).
+    pub seed: u64,
+    clmax: Option<f64>,
+    scenario_text: String,
 }
 
-impl Scenario {
-    /// Validates the file merged with `o` into a sweep job.
-    pub fn resolve_sweep(&self, o: &Overrides) -> Result<SweepJob, SweepError> {
-        let params = self.params_with(o);
+impl SweepJob {
+    /// Reads the scenario file (if any) and validates it merged with `o` into a sweep job.
+    pub fn resolve(scenario: Option<&Path>, o: &Overrides) -> Result<SweepJob, SweepError> {
+        let (s, scenario_text) = match scenario {
+            Some(p) => (
+                Scenario::from_file(p)?,
+                std::fs::read_to_string(p).unwrap_or_default(),
+            ),
+            None => (Scenario::default(), String::new()),
+        };
+        let params = s.params_with(o);
         params.validate()?;
-        let options = self.backward_options();
+        let options = s.backward_options();
         options.limits.validate()?;
         options.ode.validate().map_err(dogfight_core::Error::from)?;
         let model: ModelKind = o.model.as_deref().unwrap_or("standard").parse()?;
@@ -109,8 +131,17 @@ impl Scenario {
             Some(s) => Shard::parse(s)?,
             None => Shard::default(),
         };
-        let engage = self.engage_options_with(o);
+        let engage = s.engage_options_with(o);
         engage.validate()?;
+        let threads = match o.threads {
+            Some(0) => return Err(invalid("--threads", "must be at least 1")),
+            Some(n) => n,
+            None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        };
+        let out = o
+            .out
+            .as_deref()
+            .ok_or_else(|| invalid("--out", "missing"))?;
         Ok(SweepJob {
             model,
             params,
@@ -118,6 +149,31 @@ impl Scenario {
             engage,
             ranges,
             shard,
+            output: SweepOutput::new(out, o.resume)?,
+            resume: o.resume,
+            threads,
+            random: o.random,
+            seed: o.seed.unwrap_or(1),
+            clmax: o.clmax,
+            scenario_text,
+        })
+    }
+
+    /// The identity of the sweep `command` with CSV `columns` and the command's `extra`
+    /// settings: what its sidecar records and `--resume` compares.
+    pub fn identity(&self, command: &str, columns: &str, extra: Value) -> Value {
+        serde_json::json!({
+            "command": command,
+            "version": env!("CARGO_PKG_VERSION"),
+            "model": self.model.to_string(),
+            "random": self.random,
+            "seed": self.seed,
+            "ranges": { "lo": self.ranges.lo, "hi": self.ranges.hi },
+            "scenario": self.scenario_text,
+            "clmax": self.clmax,
+            "shard": [self.shard.index, self.shard.count],
+            "columns": columns,
+            "extra": extra,
         })
     }
 }
