@@ -18,7 +18,7 @@ use dogfight_io::{Overrides, SweepJob};
 use serde::Serialize;
 use serde_json::{json, Value};
 
-use crate::cmd::Laws;
+use crate::cmd::{laws_help, laws_long_help, Laws};
 use crate::error::{CliError, Result};
 
 #[derive(clap::Subcommand)]
@@ -85,11 +85,13 @@ pub struct BackwardSweepArgs {
 pub struct EngageSweepArgs {
     #[command(flatten)]
     common: Common,
-    /// Pursuer laws, comma-separated (every pursuer meets every evader).
-    #[arg(long, value_delimiter = ',', required = true)]
+    #[arg(long, value_delimiter = ',', required = true,
+          help = laws_help("Pursuer laws, comma-separated (every pursuer meets every evader)"),
+          long_help = laws_long_help("Pursuer laws, comma-separated (each meets every evader)"))]
     pursuer: Vec<String>,
-    /// Evader laws, comma-separated.
-    #[arg(long, value_delimiter = ',', required = true)]
+    #[arg(long, value_delimiter = ',', required = true,
+          help = laws_help("Evader laws, comma-separated"),
+          long_help = laws_long_help("Evader laws, comma-separated"))]
     evader: Vec<String>,
     /// Start states from a CSV with columns p_x,p_y,p_z,p_v,p_gamma,p_chi,e_x,...,e_chi
     /// instead of --random; from a `sweep backward` file its s1..s7, duration (the minimax
