@@ -60,8 +60,6 @@ fn backward_recordings_conform_and_end_at_r() {
 }
 
 #[test]
-#[ignore = "needs `backward --acmi` to record with dogfight_io::acmi::backward_track (the CLI's \
-            wiring, not yet done); today the vectogram path gets one frame per integrator step"]
 fn backward_recordings_are_sampled_at_10_hz() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("v.acmi");

@@ -12,6 +12,9 @@ pub mod report;
 pub mod scenario;
 pub mod style;
 pub mod sweep;
+pub mod table;
 pub mod trajectory;
 
-pub use scenario::{BackwardScenario, Scenario, ScenarioError};
+pub use initial::{EngageJob, Initial, SolveJob};
+pub use scenario::{AcmiOverrides, BackwardJob, Overrides, Scenario, ScenarioError};
+pub use sweep::SweepJob;
