@@ -27,9 +27,10 @@ pub struct SolveArgs {
     /// chosen among them), instead of stopping at the first fold-free one.
     #[arg(long)]
     all: bool,
-    /// Wall-clock bound of the solve, s (default 5).
+    /// Optional wall-clock guard on the solve, s (off by default; the solve is bounded by
+    /// iterations and evaluations). When it fires the answer is "deadline".
     #[arg(long, allow_hyphen_values = true)]
-    max_time: Option<f64>,
+    deadline: Option<f64>,
     /// Bound on the Newton iterations (default 120).
     #[arg(long)]
     max_iterations: Option<usize>,
@@ -94,17 +95,17 @@ pub fn run(a: SolveArgs) -> Result<()> {
         limits: scenario.backward_options().limits,
         ..ShootOptions::default()
     };
-    if let Some(t) = a.max_time {
+    if let Some(t) = a.deadline {
         if !(t.is_finite() && t > 0.0) {
-            return Err(usage(format!("max_time: must be positive, got {t}")));
+            return Err(usage(format!("deadline: must be positive, got {t}")));
         }
-        opts.max_time = std::time::Duration::from_secs_f64(t.min(3600.0));
+        opts.deadline = Some(std::time::Duration::from_secs_f64(t.min(3600.0)));
     }
     if let Some(n) = a.max_iterations {
         if n == 0 {
             return Err(usage("max_iterations: must be at least 1"));
         }
-        opts.max_iterations = n;
+        opts.budget.max_iterations = n;
     }
     let model = Standard::new(&params);
     let mut states = [[0.0; 6]; 2];

@@ -151,10 +151,10 @@ fn solve_says_why_there_is_no_solution() {
             "solve",
             "--initial",
             path.to_str().unwrap(),
-            "--max-time",
+            "--deadline",
             "-1",
         ],
-        "max_time",
+        "deadline",
     );
 }
 

@@ -8,10 +8,12 @@
 //!
 //! Units inside: feet, seconds, radians.
 
+pub mod ad;
 pub mod error;
 pub mod game;
 pub mod geom;
 pub mod kind;
+pub mod linalg;
 pub mod model;
 pub mod ode;
 pub mod params;

@@ -16,11 +16,11 @@ use serde::Serialize;
 
 use crate::error::{positive, Error};
 use crate::game::TerminalState;
-use crate::geom::{dot, sub};
 use crate::model::{Control, Model};
-use crate::ode::{self, EventFn, OdeError, OdeSystem, StepView, StopReason};
+use crate::ode::{self, OdeError, OdeSystem, StepView};
 pub use crate::solve::limits::Limits;
-use crate::solve::limits::{domain_margins, LIMIT_FIELDS};
+use crate::solve::limits::{capture_margin, domain_margins, LIMIT_FIELDS};
+use crate::solve::segments::{self, AtCap, Branched, End, Watches};
 use crate::Player;
 
 /// `[x_P, lambda_P, x_E, lambda_E]`.
@@ -320,26 +320,6 @@ impl<M: Model<N>, const N: usize> MinimaxSystem<'_, M, N> {
         })
     }
 
-    /// Fixes the branch of each player's control law from the sign of its switch function
-    /// at `y` (see [`Model::control_switch`]); `hint` decides where the function is zero.
-    fn set_branches(&mut self, y: &Augmented<N>, hint: [Option<bool>; 2]) {
-        for who in Player::BOTH {
-            let i = who.index();
-            self.branch[i] = self
-                .model
-                .control_switch(who, &y[2 * i], &y[2 * i + 1])
-                .and_then(|g| {
-                    if g > 0.0 {
-                        Some(true)
-                    } else if g < 0.0 {
-                        Some(false)
-                    } else {
-                        hint[i]
-                    }
-                });
-        }
-    }
-
     /// H_P and H_E at `y` under the optimal controls (the fused right-hand side; cheaper
     /// than [`MinimaxSystem::sample`], which also forms the controls for output).
     #[inline]
@@ -382,45 +362,11 @@ impl<M: Model<N>, const N: usize> OdeSystem<Augmented<N>> for MinimaxSystem<'_, 
     }
 }
 
-/// The events that end a backward path.
-enum Watch<'a, M> {
-    Domain {
-        model: &'a M,
-        who: Player,
-        which: usize,
-        limits: Limits,
-    },
-    /// (|r|^2 - R^2) / R^2, offset so that it is exactly zero at t_f.
-    Capture { r2: f64, offset: f64 },
-    /// The model's control switch (a kink in the control law): the integrator restarts there.
-    Switch { model: &'a M, who: Player },
-}
-
-impl<M: Model<N>, const N: usize> EventFn<Augmented<N>> for Watch<'_, M> {
+impl<M, const N: usize> Branched for MinimaxSystem<'_, M, N> {
     #[inline]
-    fn value(&mut self, _t: f64, y: &Augmented<N>) -> f64 {
-        match self {
-            Watch::Domain {
-                model,
-                who,
-                which,
-                limits,
-            } => domain_margins(*model, *who, &y[2 * who.index()], limits)[*which],
-            Watch::Capture { r2, offset } => capture_margin(y, *r2) - *offset,
-            Watch::Switch { model, who } => {
-                let i = 2 * who.index();
-                model.control_switch(*who, &y[i], &y[i + 1]).unwrap_or(1.0)
-            }
-        }
+    fn branches(&mut self) -> &mut [Option<bool>; 2] {
+        &mut self.branch
     }
-}
-
-#[inline]
-fn capture_margin<const N: usize>(y: &Augmented<N>, r2: f64) -> f64 {
-    let p = [y[0][0], y[0][1], y[0][2]];
-    let e = [y[2][0], y[2][1], y[2][2]];
-    let d = sub(&e, &p);
-    dot(&d, &d) / r2 - 1.0
 }
 
 /// Integrates the problem backward from t_f.
@@ -430,47 +376,14 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
     let mut sys = MinimaxSystem::new(model);
     let y0 = problem.y0;
     let terminal = sys.sample(0.0, &y0);
-    // At t_f the switch functions vanish: take the branch from their first-order behaviour,
-    // with the control costates replaced by -dlambda/dt(t_f) as in the control limit.
-    let hint = Player::BOTH.map(|who| {
-        let i = who.index();
-        let (x, lam) = (&y0[2 * i], &y0[2 * i + 1]);
-        let u = model.optimal_control_limit(who, x, lam).unwrap_or_default();
-        let rate = model.costate_rate(who, x, lam, &u);
-        let mut eff = *lam;
-        for k in model.control_costates() {
-            eff[k] = -rate[k];
-        }
-        model.control_switch(who, x, &eff).map(|g| g > 0.0)
-    });
-    sys.set_branches(&y0, hint);
     let r2 = problem.capture_radius * problem.capture_radius;
-
-    let mut watches: Vec<Watch<'_, M>> = Vec::with_capacity(7);
-    for who in Player::BOTH {
-        for which in 0..3 {
-            watches.push(Watch::Domain {
-                model,
-                who,
-                which,
-                limits: opts.limits,
-            });
-        }
-    }
-    let offset = capture_margin(&y0, r2);
-    if !opts.through_capture_sphere {
-        watches.push(Watch::Capture { r2, offset });
-    }
-    let has_switch = Player::BOTH.iter().any(|&w| {
-        model
-            .control_switch(w, &y0[2 * w.index()], &y0[2 * w.index() + 1])
-            .is_some()
-    });
-    if has_switch {
-        for who in Player::BOTH {
-            watches.push(Watch::Switch { model, who });
-        }
-    }
+    let offset = capture_margin(&y0[0], &y0[2], r2);
+    let watches = Watches {
+        model,
+        limits: opts.limits,
+        capture: (!opts.through_capture_sphere).then_some((r2, offset)),
+        at_cap: AtCap::IgnoreSwitches,
+    };
     let mut inv = InvariantTracker::new(&terminal);
     let mut samples = Vec::new();
     let record = opts.record;
@@ -482,18 +395,16 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
     let mut entered = None;
     let mut prev_margin = 0.0;
     let mut last_good = (0.0, y0);
-    let last_h = core::cell::Cell::new(0.0);
     let watch_entry = opts.through_capture_sphere;
-    let mut on_step = |s: &mut StepView<'_, Augmented<N>, MinimaxSystem<'_, M, N>>| {
+    let mut on_step = |s: &mut StepView<'_, Augmented<N>, MinimaxSystem<'_, M, N>>, _: &[Option<bool>; 2]| {
         let (t, y) = (s.t(), *s.y());
         last_good = (t, y);
-        last_h.set((t - s.t_prev()).abs());
         let (h_p, h_e) = sample_sys.hamiltonian_parts(&y);
         inv.add(h_p, h_e);
         if watch_entry && entered.is_none() {
-            let margin = capture_margin(&y, r2) - offset;
+            let margin = capture_margin(&y[0], &y[2], r2) - offset;
             if prev_margin > 0.0 && margin <= 0.0 {
-                let g = |_t: f64, y: &Augmented<N>| capture_margin(y, r2) - offset;
+                let g = |_t: f64, y: &Augmented<N>| capture_margin(&y[0], &y[2], r2) - offset;
                 let (t_root, _) = s.locate_root(g, s.t_prev(), prev_margin, t, margin);
                 entered = Some(t_root);
             }
@@ -517,85 +428,33 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
         }
     };
 
-    // Integrate segment by segment: a control switch (kink) ends a segment and the
-    // integrator restarts there with the last step size, so that no step straddles it.
-    const MAX_SWITCHES: usize = 10_000;
-    let (mut t0, mut y_seg, mut ode_opts) = (0.0, y0, opts.ode);
-    let mut total = ode::Stats::default();
-    let mut switches = 0usize;
-    let result = loop {
-        let n_watch = if switches < MAX_SWITCHES {
-            watches.len()
-        } else {
-            watches.len() - 2 * usize::from(has_switch)
-        };
-        let mut events: Vec<&mut dyn EventFn<Augmented<N>>> = watches[..n_watch]
-            .iter_mut()
-            .map(|w| w as &mut dyn EventFn<Augmented<N>>)
-            .collect();
-        let r = ode::integrate(
-            &mut sys,
-            t0,
-            y_seg,
-            -problem.duration,
-            &ode_opts,
-            &mut events,
-            &mut on_step,
-        );
-        drop(events);
-        match r {
-            Ok(mut out) => {
-                total.n_rhs += out.stats.n_rhs;
-                total.n_accepted += out.stats.n_accepted;
-                total.n_rejected += out.stats.n_rejected;
-                if let StopReason::Event { index } = out.stop {
-                    if let Watch::Switch { who, .. } = watches[index] {
-                        switches += 1;
-                        (t0, y_seg) = (out.t, out.y);
-                        // The root is returned on the far side of the crossing, so the sign
-                        // there tells the new branch; flip the one that switched if zero.
-                        let mut hint = sys.branch;
-                        hint[who.index()] = hint[who.index()].map(|b| !b);
-                        sys.set_branches(&y_seg, hint);
-                        if last_h.get() > 0.0 {
-                            ode_opts.h_init = Some(last_h.get());
-                        }
-                        continue;
-                    }
-                }
-                out.stats = total;
-                break Ok(out);
-            }
-            Err(e) => break Err(e),
-        }
-    };
-    let entered = match &result {
-        Ok(out)
-            if matches!(out.stop, StopReason::Event { index }
-                if matches!(watches[index], Watch::Capture { .. })) =>
-        {
-            Some(out.t)
-        }
-        _ => entered,
-    };
-
+    // Segment by segment, restarting at each control switch (solve/segments.rs).
+    let result = segments::integrate(
+        &watches,
+        &mut sys,
+        y0,
+        problem.duration,
+        &opts.ode,
+        &mut on_step,
+    );
     let (t_end, y_end, stop, stats) = match result {
         Ok(out) => {
-            let stop = match out.stop {
-                StopReason::Reached => Stop::Completed,
-                StopReason::Event { index } => match &watches[index] {
-                    Watch::Capture { .. } => Stop::EnteredCaptureSphere,
-                    Watch::Switch { .. } => unreachable!("switches restart the integrator"),
-                    Watch::Domain { who, which, .. } => match which {
-                        0 => Stop::MaxSpeed { player: *who },
-                        1 => Stop::MinSpeed { player: *who },
-                        _ => Stop::VerticalFlight { player: *who },
-                    },
+            let stop = match out.end {
+                End::Reached => Stop::Completed,
+                End::Capture => {
+                    entered = Some(out.t);
+                    Stop::EnteredCaptureSphere
+                }
+                End::Domain { who, which } => match which {
+                    0 => Stop::MaxSpeed { player: who },
+                    1 => Stop::MinSpeed { player: who },
+                    _ => Stop::VerticalFlight { player: who },
                 },
+                End::TooManySwitches => unreachable!("the backward solver ignores switches at the cap"),
             };
             (out.t, out.y, stop, out.stats)
         }
-        Err(e) => {
+        Err((e, total)) => {
             let stop = match e {
                 OdeError::NonFinite { .. } => Stop::NonFinite,
                 other => Stop::IntegratorFailure {

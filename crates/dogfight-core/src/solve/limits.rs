@@ -3,6 +3,7 @@
 use serde::Serialize;
 
 use crate::error::{positive, Error};
+use crate::geom::{dot, sub};
 use crate::model::Model;
 use crate::Player;
 
@@ -69,4 +70,12 @@ pub(crate) fn domain_margins<M: Model<N>, const N: usize>(
     } else {
         [limits.max_speed - f.speed, f64::INFINITY, f64::INFINITY]
     }
+}
+
+/// (|r_E - r_P|^2 - R^2) / R^2 for the players' states `xp`, `xe` (positions first) and
+/// `r2` = R^2: negative inside the capture sphere (Eq. 2-13).
+#[inline]
+pub(crate) fn capture_margin<const N: usize>(xp: &[f64; N], xe: &[f64; N], r2: f64) -> f64 {
+    let d = sub(&[xe[0], xe[1], xe[2]], &[xp[0], xp[1], xp[2]]);
+    dot(&d, &d) / r2 - 1.0
 }

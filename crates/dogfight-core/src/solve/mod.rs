@@ -4,6 +4,7 @@
 pub mod backward;
 pub mod engage;
 pub mod limits;
+pub mod segments;
 pub mod shoot;
 
 pub use limits::Limits;

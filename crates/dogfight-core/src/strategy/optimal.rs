@@ -12,8 +12,6 @@
 //! law and flags the decision as a fallback; the cold solve is then retried only every
 //! [`Optimal::COLD_RETRY`] s (warm attempts from the last extremal at every update).
 
-use std::time::Duration;
-
 use super::pseudo::{Pseudo, Variant};
 use super::{Decision, Diagnostics, Observation, Strategy};
 use crate::model::{Lift, Standard};
@@ -59,13 +57,13 @@ impl Optimal {
     pub const COLD_RETRY: f64 = 0.5;
 
     /// The law with solver options for guidance: no verification or fold count; the
-    /// default iteration bound and a 5 s wall-clock bound per solve (a safety net that does
-    /// not bind in normal play, so that engagements stay deterministic under load).
+    /// default iteration and evaluation bounds per solve and no wall-clock deadline, so
+    /// that an engagement is the same on any machine under any load.
     pub fn new() -> Self {
         Optimal::with_options(ShootOptions {
             verify: false,
             folds: false,
-            max_time: Duration::from_secs(5),
+            deadline: None,
             ..ShootOptions::default()
         })
     }

@@ -5,7 +5,7 @@
 //! side applied to the seeds. Tested against the f64 path (values) and finite differences
 //! (derivatives) in `tests/shoot.rs`; keep the two in step.
 
-use super::dual::Dual;
+use crate::ad::Dual;
 use crate::model::Standard;
 use crate::Player;
 

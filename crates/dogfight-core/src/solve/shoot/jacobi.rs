@@ -29,10 +29,13 @@
 //! shooting Jacobian ([`Shooter::count_folds`]) is the corresponding test for the game's
 //! field of extremals (the candidate Value is smooth along the path).
 
-use super::dual::Dual;
-use super::{augmented, det, rates, sign_changes, terminal_values, Var};
-use super::{Shooter, NX};
+use crate::ad::Dual;
+use crate::linalg::det;
 use crate::Player;
+
+use super::problem::{augmented, rates, terminal_values, Var, NX};
+use super::verify::sign_changes;
+use super::Shooter;
 
 /// Both players' conjugate-point counts along an extremal.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -62,7 +65,7 @@ impl Shooter {
         // The extremal's own terminal state (pursuer at the origin, heading 0, Eqs
         // 4-82..4-93 with transversality) and the players' rates there (controls from the
         // t_f limit, as in the backward solve).
-        let y = terminal_values(&self.terminal_dual(s).ok()?);
+        let y = terminal_values(&self.bvp().terminal_dual(s).ok()?);
         let rate = rates(m, [None, None], &y);
         if rate.iter().flatten().any(|v| !v.is_finite()) {
             return None;
@@ -216,7 +219,7 @@ impl Shooter {
             });
             f(-t, jac);
         };
-        self.run(y0, x[7], &mut hook).ok()?;
+        self.bvp().run(y0, x[7], &mut hook).ok()?;
         Some(())
     }
 }

@@ -1,0 +1,5 @@
+//! Automatic differentiation: forward-mode dual numbers ([`Dual`]).
+
+pub mod dual;
+
+pub use dual::Dual;
