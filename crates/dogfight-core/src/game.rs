@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::ad::Real;
 use crate::error::{finite, positive, Error};
 use crate::geom::{dot, rotate_z, sub};
 use crate::model::Flight;
@@ -120,10 +121,9 @@ impl TerminalParams {
         Ok(())
     }
 
-    /// The terminal state on the capture sphere of radius `r` (Eqs 4-82..4-93).
+    /// The terminal state on the capture sphere of radius `r` (Eqs 4-82..4-93), with
+    /// std's sin and cos of S3, S4 ([`terminal_position`]).
     pub fn terminal_state(&self, r: f64) -> TerminalState {
-        let (s3s, s3c) = self.s3.sin_cos();
-        let (s4s, s4c) = self.s4.sin_cos();
         TerminalState {
             pursuer: Flight {
                 pos: [0.0, 0.0, 0.0],
@@ -132,12 +132,38 @@ impl TerminalParams {
                 chi: 0.0,
             },
             evader: Flight {
-                pos: [r * s3c * s4c, r * s3c * s4s, r * s3s],
+                pos: terminal_position(self.s3.sin_cos(), self.s4.sin_cos(), r),
                 speed: self.s5,
                 gamma: self.s6,
                 chi: self.s7,
             },
         }
+    }
+
+    /// The terminal augmented state `[(x_P, lambda_P), (x_E, lambda_E)]` of S = `s` over any
+    /// [`Real`] (dual numbers seeded in S give its derivatives): the states of
+    /// [`TerminalParams::terminal_state`] (pursuer at the origin, heading 0; Eqs 4-82..4-93)
+    /// and the transversality costates ([`position_costate`]; the other costates vanish,
+    /// Eqs 4-61..4-63). Sin and cos are [`Real::sin_cos`]'s (libm's for f64, as the models');
+    /// `None` when the state is not closing.
+    pub fn terminal_augmented<R: Real>(s: &[R; 7], r: f64) -> Option<[[R; 12]; 2]> {
+        let z = R::cst(0.0);
+        let pos_e = terminal_position(s[2].sin_cos(), s[3].sin_cos(), r);
+        let vel = |speed: R, gamma: R, chi: R| {
+            let (sg, cg) = gamma.sin_cos();
+            let (sc, cc) = chi.sin_cos();
+            [speed * cg * cc, speed * cg * sc, speed * sg]
+        };
+        let vp = vel(s[0], s[1], z);
+        let ve = vel(s[4], s[5], s[6]);
+        let v = [ve[0] - vp[0], ve[1] - vp[1], ve[2] - vp[2]];
+        let lp = position_costate(&pos_e, &v)?;
+        Some([
+            [z, z, z, s[0], s[1], z, lp[0], lp[1], lp[2], z, z, z],
+            [
+                pos_e[0], pos_e[1], pos_e[2], s[4], s[5], s[6], -lp[0], -lp[1], -lp[2], z, z, z,
+            ],
+        ])
     }
 
     /// Margin of the usable part, S1 [sin S2 sin S3 + cos S2 cos S3 cos S4] -
@@ -221,9 +247,10 @@ impl TerminalState {
     /// at t_f (Eqs 4-61..4-63). Requires a closing state (`r . v < 0`, so nu > 0).
     pub fn position_costates(&self) -> Result<[[f64; 3]; 2], Error> {
         self.check_usable()?;
-        let r = self.relative_position();
-        let two_nu = -1.0 / dot(&r, &self.relative_velocity());
-        let lp = [-two_nu * r[0], -two_nu * r[1], -two_nu * r[2]];
+        let lp = position_costate(&self.relative_position(), &self.relative_velocity())
+            .ok_or(Error::NotClosing {
+                range_rate: self.range_rate(),
+            })?;
         Ok([lp, [-lp[0], -lp[1], -lp[2]]])
     }
 
@@ -244,6 +271,28 @@ impl TerminalState {
             evader: f(&self.evader),
         }
     }
+}
+
+/// The evader's terminal position r_E(t_f) = R (cos S3 cos S4, cos S3 sin S4, sin S3) with
+/// the pursuer at the origin (Eqs 4-88..4-90), from (sin, cos) of S3 and of S4, over any
+/// [`Real`].
+#[inline]
+pub fn terminal_position<R: Real>((s3s, s3c): (R, R), (s4s, s4c): (R, R), r: f64) -> [R; 3] {
+    [s3c * r * s4c, s3c * r * s4s, s3s * r]
+}
+
+/// The pursuer's position costates at t_f from the relative position r and velocity v
+/// there (Eqs 4-58..4-60, 4-69): lambda_rP = 2 nu (r_P - r_E) = -2 nu r with
+/// 2 nu = -1 / (r . v), so that H(t_f) = 0 (Eq. 4-57); lambda_rE = -lambda_rP. Over any
+/// [`Real`]; `None` unless the state is closing (r . v < 0, so nu > 0).
+#[inline]
+pub fn position_costate<R: Real>(r: &[R; 3], v: &[R; 3]) -> Option<[R; 3]> {
+    let rv = r[0] * v[0] + r[1] * v[1] + r[2] * v[2];
+    if !(rv.re() < 0.0) {
+        return None;
+    }
+    let two_nu = R::cst(-1.0) / rv;
+    Some([-two_nu * r[0], -two_nu * r[1], -two_nu * r[2]])
 }
 
 /// The four terminal states of the thesis's Runs 1-4 (Appendix C), as `[S1, .., S7]`.

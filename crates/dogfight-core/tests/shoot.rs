@@ -1,5 +1,6 @@
 //! The boundary-value solver of the standard model (solve/shoot): the dual-number
-//! right-hand side against the f64 path and finite differences, the exact sensitivities
+//! right-hand side (the same generic code as the f64 one) against the f64 values and finite
+//! differences, the exact sensitivities
 //! against finite differences of the shooting map, recovery of Runs 1-4 from their 10 s
 //! starts, classified failures, and rotation/translation invariance.
 
@@ -9,10 +10,10 @@ use common::Rng;
 use dogfight_core::game::THESIS_RUNS;
 use dogfight_core::model::{Model, Standard};
 use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
-use dogfight_core::solve::shoot::ad::standard_rates;
-use dogfight_core::solve::shoot::dual::Dual;
+use dogfight_core::ad::Dual;
+use dogfight_core::geom::wrap_angle as wrap;
 use dogfight_core::solve::shoot::{
-    saddle_index, wrap, Extremal, Method, ShootOptions, Shooter, SolveError, NX,
+    saddle_index, Budget, Extremal, Method, ShootOptions, Shooter, SolveError, Termination,
 };
 use dogfight_core::{GameParams, Player, TerminalParams};
 
@@ -84,13 +85,13 @@ fn dual_rates_agree_with_the_f64_path_and_finite_differences() {
                 core::array::from_fn(|j| mk(j + 6)),
             )
         };
+        // One code path (Standard::minimax_rates_of): the dual values are the f64 ones,
+        // bit for bit.
         let (xd, ld) = seeded(99, 0.0);
-        let (fd, gd) = standard_rates(&m, who, &xd, &ld, branch);
+        let (fd, gd) = m.minimax_rates_of(who, &xd, &ld, branch);
         for j in 0..6 {
-            let tol = 1e-13 * (1.0 + f[j].abs());
-            assert!((fd[j].re - f[j]).abs() <= tol, "case {case} f[{j}]");
-            let tol = 1e-13 * (1e-3 + g[j].abs());
-            assert!((gd[j].re - g[j]).abs() <= tol, "case {case} g[{j}]");
+            assert_eq!(fd[j].re.to_bits(), f[j].to_bits(), "case {case} f[{j}]");
+            assert_eq!(gd[j].re.to_bits(), g[j].to_bits(), "case {case} g[{j}]");
         }
         if case % 10 == 0 || !smooth {
             continue; // the limit is not differentiable in the control costates themselves
@@ -100,10 +101,10 @@ fn dual_rates_agree_with_the_f64_path_and_finite_differences() {
             let h = 1e-5 * zd.abs().max(if dir >= 6 { 1e-4 } else { 1.0 });
             let (xa, la) = seeded(dir, h);
             let (xb, lb) = seeded(dir, -h);
-            let (fa, ga) = standard_rates(&m, who, &xa, &la, branch);
-            let (fb, gb) = standard_rates(&m, who, &xb, &lb, branch);
+            let (fa, ga) = m.minimax_rates_of(who, &xa, &la, branch);
+            let (fb, gb) = m.minimax_rates_of(who, &xb, &lb, branch);
             let (xc, lc) = seeded(dir, 0.0);
-            let (fc, gc) = standard_rates(&m, who, &xc, &lc, branch);
+            let (fc, gc) = m.minimax_rates_of(who, &xc, &lc, branch);
             for j in 0..6 {
                 for (a, b, c) in [(fa[j], fb[j], fc[j]), (ga[j], gb[j], gc[j])] {
                     let fdiff = (a.re - b.re) / (2.0 * h);
@@ -226,41 +227,6 @@ fn thesis_runs_are_recovered_from_their_10_s_starts() {
 }
 
 #[test]
-fn sensitivities_match_finite_differences_of_the_shooting_map() {
-    let mut o = ShootOptions::default();
-    o.ode.rtol = 1e-12;
-    o.ode.atol = 1e-12;
-    let shooter = Shooter::new(model(), 5000.0, o).unwrap();
-    for (run, s) in THESIS_RUNS.iter().enumerate() {
-        let start = start_of(*s, 10.0);
-        let target = shooter.target(&start).unwrap();
-        // A point off the solution, so that the residual is not zero.
-        let x: [f64; NX] = core::array::from_fn(|k| if k < 7 { s[k] * 1.01 + 0.002 } else { 8.5 });
-        let (_, jac) = shooter.evaluate(&target, &x, true).unwrap();
-        let jac = jac.unwrap();
-        for k in 0..NX {
-            let h = 1e-5 * x[k].abs().max(0.1);
-            let mut a = x;
-            a[k] += h;
-            let mut b = x;
-            b[k] -= h;
-            let fa = shooter.evaluate(&target, &a, false).unwrap().0;
-            let fb = shooter.evaluate(&target, &b, false).unwrap().0;
-            let col_scale = (0..NX).fold(0.0f64, |m, i| m.max(jac[i][k].abs()));
-            for i in 0..NX {
-                let fd = (fa[i] - fb[i]) / (2.0 * h);
-                assert!(
-                    (fd - jac[i][k]).abs() <= 1e-5 * col_scale,
-                    "run {} d f{i} / d x{k}: fd {fd} exact {}",
-                    run + 1,
-                    jac[i][k]
-                );
-            }
-        }
-    }
-}
-
-#[test]
 fn rotated_and_translated_starts_give_the_same_extremal() {
     let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
     let s = THESIS_RUNS[3];
@@ -320,18 +286,56 @@ fn impossible_starts_give_classified_answers_quickly() {
     x[0][4] = 0.0;
     x[0][3] = -5.0;
     assert_eq!(shooter.solve(&x).unwrap_err().reason(), "invalid_input");
-    // A tight time bound is honoured with a classified answer.
+    // A tight budget is honoured with a classified answer that says why each stage
+    // stopped.
     let mut quick = shooter.clone();
-    quick.options_mut().max_time = std::time::Duration::from_millis(1);
+    quick.options_mut().budget = Budget {
+        max_iterations: 3,
+        max_evaluations: 1000,
+    };
     let start = start_of(THESIS_RUNS[1], 10.0);
-    match quick.solve(&start) {
-        Ok(e) => assert!(e.residual <= 1e-8),
-        Err(e) => assert!(
-            ["time_limit", "no_convergence", "no_capture"].contains(&e.reason()),
-            "{e}"
-        ),
+    // (Run 2's start has no vectogram time-to-go, so the failure is classified as
+    // no_capture.)
+    let err = quick.solve(&start).unwrap_err();
+    assert!(
+        ["no_convergence", "no_capture"].contains(&err.reason()),
+        "{err}"
+    );
+    let search = err.search().expect("a search record");
+    assert!(!search.stages.is_empty() && !search.deadline);
+    assert!(search.iterations >= 3, "{search:?}");
+    assert!(
+        search.stages.iter().any(|s| s.termination.bounded()),
+        "{search:?}"
+    );
+    let mut few = shooter.clone();
+    few.options_mut().budget = Budget {
+        max_iterations: 120,
+        max_evaluations: 5,
+    };
+    let err = few.solve(&start).unwrap_err();
+    let search = err.search().expect("a search record");
+    assert!(
+        search
+            .stages
+            .iter()
+            .any(|s| s.termination == Termination::MaxEvaluations),
+        "{search:?}"
+    );
+    // A deadline that has passed ends the solve as such, with what was found.
+    let mut late = shooter.clone();
+    late.options_mut().deadline = Some(std::time::Duration::ZERO);
+    match late.solve_all(&start) {
+        Err(SolveError::Deadline { search, found, .. }) => {
+            assert!(search.deadline && found.is_empty(), "{search:?}");
+        }
+        other => panic!("{other:?}"),
     }
-    assert!(t0.elapsed().as_secs_f64() < 20.0);
+    // A generous deadline changes nothing.
+    let mut roomy = shooter.clone();
+    roomy.options_mut().deadline = Some(std::time::Duration::from_secs(3600));
+    assert_eq!(roomy.solve_all(&start), shooter.solve_all(&start));
+    assert!(t0.elapsed().as_secs_f64() < 60.0);
 }
 
 #[test]

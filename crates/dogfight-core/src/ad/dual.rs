@@ -2,8 +2,15 @@
 //! and its derivatives with respect to `K` seeds, carried through every arithmetic
 //! operation. Used to differentiate the standard model's minimax right-hand side exactly
 //! (the variational equations of the shooting method) and the terminal-state and residual
-//! maps. Written here rather than taken from `num-dual` to keep the core free of the
-//! nalgebra/simba dependency tree and within the workspace's rust-version.
+//! maps, through the same generic code as the f64 values ([`super::Real`]).
+//!
+//! The value part of every operation is the f64 operation itself (a quotient is `a / b`,
+//! sin and cos are libm's, atan2 is std's, as in the f64 code), so a dual evaluation's
+//! values have exactly the bits of the f64 evaluation. Written here rather than taken from
+//! `num-dual`: num-dual's values go through std's sin/cos (glibc's, whose bits differ from
+//! libm's in a few percent of arguments, so the dual values would not reproduce the f64
+//! path) and its fixed-size directions are nalgebra vectors (the nalgebra/simba dependency
+//! tree in the core); these 250 lines are stack arrays with no dependency.
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -48,6 +55,13 @@ impl<const K: usize> Dual<K> {
         (self.chain(s, c), self.chain(c, -s))
     }
 
+    /// cos (by the libm crate).
+    #[inline]
+    pub fn cos(self) -> Self {
+        let (s, c) = (libm::sin(self.re), libm::cos(self.re));
+        self.chain(c, -s)
+    }
+
     /// Square root (derivative infinite at 0).
     #[inline]
     pub fn sqrt(self) -> Self {
@@ -78,7 +92,7 @@ impl<const K: usize> Dual<K> {
     /// asin.
     #[inline]
     pub fn asin(self) -> Self {
-        self.chain(libm::asin(self.re), 1.0 / (1.0 - self.re * self.re).sqrt())
+        self.chain(self.re.asin(), 1.0 / (1.0 - self.re * self.re).sqrt())
     }
 
     /// atan2(self, x).
@@ -91,7 +105,7 @@ impl<const K: usize> Dual<K> {
             *e = (xr * self.eps[k] - y * x.eps[k]) / d;
         }
         Dual {
-            re: libm::atan2(y, xr),
+            re: y.atan2(xr),
             eps,
         }
     }
@@ -141,7 +155,7 @@ impl<const K: usize> Div for Dual<K> {
     #[inline]
     fn div(self, o: Self) -> Self {
         let inv = 1.0 / o.re;
-        let q = self.re * inv;
+        let q = self.re / o.re;
         let mut eps = [0.0; K];
         for (k, e) in eps.iter_mut().enumerate() {
             *e = (self.eps[k] - q * o.eps[k]) * inv;
@@ -192,7 +206,15 @@ impl<const K: usize> Div<f64> for Dual<K> {
     type Output = Self;
     #[inline]
     fn div(self, o: f64) -> Self {
-        self * (1.0 / o)
+        let inv = 1.0 / o;
+        let mut eps = self.eps;
+        for e in &mut eps {
+            *e *= inv;
+        }
+        Dual {
+            re: self.re / o,
+            eps,
+        }
     }
 }
 
@@ -225,7 +247,7 @@ impl<const K: usize> Div<Dual<K>> for f64 {
     #[inline]
     fn div(self, o: Dual<K>) -> Dual<K> {
         let inv = 1.0 / o.re;
-        o.chain(self * inv, -self * inv * inv)
+        o.chain(self / o.re, -self * inv * inv)
     }
 }
 

@@ -16,6 +16,7 @@ pub use standard::Standard;
 pub use vectogram::Vectogram;
 pub use zero_g::ZeroG;
 
+use crate::ad::Real;
 use crate::geom::{dot, flight_frame, sub, velocity};
 use crate::Player;
 
@@ -247,16 +248,17 @@ pub trait Model<const N: usize>: Clone + Send + Sync {
 /// (the thesis's convention, Eqs 4-17, 4-18: inverted lift is negative C_L).
 #[inline]
 pub(crate) fn lift_from_direction(c: f64, d: [f64; 2]) -> Lift {
-    if d[0] >= 0.0 {
-        Lift {
-            cl: c,
-            mu: d[1].atan2(d[0]),
-        }
+    let (cl, mu) = lift_from_direction_of(c, d);
+    Lift { cl, mu }
+}
+
+/// [`lift_from_direction`] over any [`Real`] scalar, as (C_L, mu).
+#[inline]
+pub(crate) fn lift_from_direction_of<R: Real>(c: R, d: [R; 2]) -> (R, R) {
+    if d[0].re() >= 0.0 {
+        (c, d[1].atan2(d[0]))
     } else {
-        Lift {
-            cl: -c,
-            mu: (-d[1]).atan2(-d[0]),
-        }
+        (-c, (-d[1]).atan2(-d[0]))
     }
 }
 

@@ -3,19 +3,20 @@
 //! `[x, y, z, V, gamma, chi]`; controls C_L (signed, |C_L| <= C_Lmax) and bank mu in
 //! [-pi/2, pi/2].
 
-use super::{check_flight, lift_from_direction, Flight, Kinematics, Lift, Model};
+//!
+//! The right-hand side is written once over the scalar [`Real`]: f64 for the backward and
+//! forward solvers, dual numbers for the variational equations of the shooting method
+//! ([`Standard::minimax_rates_of`]). sin and cos of the model's angles are the `libm`
+//! crate's (FreeBSD msun in pure Rust): the same bits on every platform (the system libm's
+//! can differ between C libraries) and, in the backward sweep benchmark, ~10% faster per
+//! trajectory than glibc's `sincos`, which is a third of the right-hand side's
+//! instructions (BENCHMARKS.md).
+
+use super::{check_flight, lift_from_direction_of, Flight, Kinematics, Lift, Model};
+use crate::ad::Real;
 use crate::geom::velocity;
 use crate::params::{Aircraft, GameParams};
 use crate::Player;
-
-/// sin and cos of the model's angles by the `libm` crate (FreeBSD msun in pure Rust): the
-/// same bits on every platform (the system libm's can differ between C libraries) and, in
-/// the backward sweep benchmark, ~10% faster per trajectory than glibc's `sincos`, which is
-/// a third of the right-hand side's instructions (BENCHMARKS.md).
-#[inline]
-fn sin_cos(x: f64) -> (f64, f64) {
-    libm::sincos(x)
-}
 
 /// The standard model with both aircraft's constants and g.
 #[derive(Debug, Clone, PartialEq)]
@@ -44,39 +45,166 @@ impl Standard {
     /// (see [`Model::optimal_control`]), or `None` for 0/0. `branch` Some(saturated) fixes
     /// the branch (interior: the stationary |C_L| unclipped; saturated: C_Lmax).
     #[inline]
-    fn lift_vector(
+    fn lift_vector<R: Real>(
         &self,
         who: Player,
-        v: f64,
-        cos_gamma: f64,
-        l: &[f64; 6],
+        v: R,
+        cos_gamma: R,
+        l: &[R; 6],
         branch: Option<bool>,
-    ) -> Option<(f64, [f64; 2])> {
+    ) -> Option<(R, [R; 2])> {
         let ac = self.ac(who);
         let (lv, a, b) = (l[3], l[4], l[5] / cos_gamma);
         let rho = (a * a + b * b).sqrt();
-        if rho == 0.0 && lv == 0.0 {
+        if rho.re() == 0.0 && lv.re() == 0.0 {
             return None;
         }
         let sign = who.sign();
-        let interior = || rho / (2.0 * lv.abs() * ac.k_i * v);
+        let interior = || rho / (lv.abs() * 2.0 * ac.k_i * v);
         // H is convex (pursuer) / concave (evader) in |w| when sign * lambda_V < 0.
         let c = match branch {
-            None if sign * lv < 0.0 => interior().min(ac.cl_max),
-            None | Some(true) => ac.cl_max,
+            None if sign * lv.re() < 0.0 => interior().min(R::cst(ac.cl_max)),
+            None | Some(true) => R::cst(ac.cl_max),
             Some(false) => interior(),
         };
-        if rho == 0.0 {
+        if rho.re() == 0.0 {
             // Direction immaterial: H does not depend on it.
-            return Some((c, [1.0, 0.0]));
+            return Some((c, [R::cst(1.0), R::cst(0.0)]));
         }
-        Some((c, [-sign * a / rho, -sign * b / rho]))
+        Some((c, [a * -sign / rho, b * -sign / rho]))
     }
 
+    /// The optimal (C_L, mu) at (x, lambda) with `branch` (see [`Standard::lift_vector`]).
     #[inline]
-    fn lift(&self, who: Player, x: &[f64; 6], l: &[f64; 6], branch: Option<bool>) -> Option<Lift> {
-        self.lift_vector(who, x[3], libm::cos(x[4]), l, branch)
-            .map(|(c, d)| lift_from_direction(c, d))
+    fn lift_of<R: Real>(
+        &self,
+        who: Player,
+        x: &[R; 6],
+        l: &[R; 6],
+        branch: Option<bool>,
+    ) -> Option<(R, R)> {
+        self.lift_vector(who, x[3], x[4].cos(), l, branch)
+            .map(|(c, d)| lift_from_direction_of(c, d))
+    }
+
+    /// Eqs (3-14)..(3-19) at the lift (C_L, mu).
+    #[inline]
+    fn dynamics_of<R: Real>(&self, who: Player, x: &[R; 6], (cl, mu): (R, R)) -> [R; 6] {
+        let a = self.ac(who);
+        let (v, gamma, chi) = (x[3], x[4], x[5]);
+        let (sg, cg) = gamma.sin_cos();
+        let (sc, cc) = chi.sin_cos();
+        let (sm, cm) = mu.sin_cos();
+        let lift = v * a.k_d * cl;
+        [
+            v * cg * cc,
+            v * cg * sc,
+            v * sg,
+            R::cst(a.k_t) - (cl * a.k_i * cl + a.k_0) * a.k_d * v * v - sg * self.g,
+            lift * cm - cg * self.g / v,
+            lift * sm / cg,
+        ]
+    }
+
+    /// Eqs (4-45)..(4-50) at the lift (C_L, mu) (with the misprints of (4-48) corrected:
+    /// the g cos gamma / V^2 and C_L cos mu terms carry lambda_gamma). Derived afresh from
+    /// H_P = lambda . f.
+    #[inline]
+    fn costate_rate_of<R: Real>(
+        &self,
+        who: Player,
+        x: &[R; 6],
+        l: &[R; 6],
+        (cl, mu): (R, R),
+    ) -> [R; 6] {
+        let a = self.ac(who);
+        let g = self.g;
+        let (v, gamma, chi) = (x[3], x[4], x[5]);
+        let (sg, cg) = gamma.sin_cos();
+        let (sc, cc) = chi.sin_cos();
+        let (sm, cm) = mu.sin_cos();
+        let (lx, ly, lz, lv, lg, lc) = (l[0], l[1], l[2], l[3], l[4], l[5]);
+        let cd = cl * a.k_i * cl + a.k_0;
+        let lam_v = -(lx * cg * cc + ly * cg * sc + lz * sg - lv * 2.0 * a.k_d * cd * v
+            + lg * (cl * a.k_d * cm + cg * g / (v * v))
+            + lc * a.k_d * cl * sm / cg);
+        let lam_gamma = lx * v * sg * cc + ly * v * sg * sc - lz * v * cg + lv * g * cg
+            - lg * g * sg / v
+            - lc * a.k_d * v * cl * sm * sg / (cg * cg);
+        let lam_chi = lx * v * cg * sc - ly * v * cg * cc;
+        let z = R::cst(0.0);
+        [z, z, z, lam_v, lam_gamma, lam_chi]
+    }
+
+    /// The optimal lift with the 0/0 at t_f resolved by its limit (as
+    /// [`Model::optimal_control_limit`], Eqs 4-98..4-101).
+    #[inline]
+    fn control_limit_of<R: Real>(&self, who: Player, x: &[R; 6], l: &[R; 6]) -> Option<(R, R)> {
+        if l[3..].iter().any(|v| v.re() != 0.0) {
+            return self.lift_of(who, x, l, None);
+        }
+        let z = R::cst(0.0);
+        let rate = self.costate_rate_of(who, x, l, (z, z));
+        let mut eff = *l;
+        for i in 3..6 {
+            eff[i] = -rate[i];
+        }
+        self.lift_of(who, x, &eff, None)
+    }
+
+    /// One player's `(dx/dt, dlambda/dt)` under the optimal lift (see
+    /// [`Model::minimax_rates`]), over any [`Real`]: f64 values, or dual numbers whose
+    /// derivative parts are the exact Jacobian of the right-hand side applied to their seeds
+    /// (the variational equations of [`crate::solve::shoot`]).
+    ///
+    /// Fused Eqs (3-14)..(3-19), (4-45)..(4-50) and the optimal lift: the trigonometric
+    /// functions of gamma and chi are taken once and the lift enters through
+    /// w = C_L (cos mu, sin mu) (Eqs 4-24..4-41), without forming mu; at t_f (the control
+    /// costates zero) the controls are their limit, Eqs 4-98..4-101.
+    #[inline]
+    pub fn minimax_rates_of<R: Real>(
+        &self,
+        who: Player,
+        x: &[R; 6],
+        l: &[R; 6],
+        branch: Option<bool>,
+    ) -> ([R; 6], [R; 6]) {
+        let (lx, ly, lz, lv, lg, lc) = (l[0], l[1], l[2], l[3], l[4], l[5]);
+        let z = R::cst(0.0);
+        if lv.re() == 0.0 && lg.re() == 0.0 && lc.re() == 0.0 {
+            // t_f: the limit of the controls (rare; the general path).
+            let u = self.control_limit_of(who, x, l).unwrap_or((z, z));
+            return (self.dynamics_of(who, x, u), self.costate_rate_of(who, x, l, u));
+        }
+        let ac = self.ac(who);
+        let g = self.g;
+        let (v, gamma, chi) = (x[3], x[4], x[5]);
+        let (sg, cg) = gamma.sin_cos();
+        let (sc, cc) = chi.sin_cos();
+        let (c, d) = self
+            .lift_vector(who, v, cg, l, branch)
+            .unwrap_or((z, [R::cst(1.0), z]));
+        // w = C_L (cos mu, sin mu).
+        let (wc, ws) = (c * d[0], c * d[1]);
+        let cl2 = c * c;
+        let cd = cl2 * ac.k_i + ac.k_0;
+        let (vcg, vsg) = (v * cg, v * sg);
+        let f = [
+            vcg * cc,
+            vcg * sc,
+            vsg,
+            R::cst(ac.k_t) - cd * ac.k_d * v * v - sg * g,
+            v * ac.k_d * wc - cg * g / v,
+            v * ac.k_d * ws / cg,
+        ];
+        let lam_v = -(lx * cg * cc + ly * cg * sc + lz * sg - lv * 2.0 * ac.k_d * cd * v
+            + lg * (wc * ac.k_d + cg * g / (v * v))
+            + lc * ac.k_d * ws / cg);
+        let lam_gamma = lx * vsg * cc + ly * vsg * sc - lz * vcg + lv * g * cg
+            - lg * g * sg / v
+            - lc * ac.k_d * v * ws * sg / (cg * cg);
+        let lam_chi = lx * vcg * sc - ly * vcg * cc;
+        (f, [z, z, z, lam_v, lam_gamma, lam_chi])
     }
 }
 
@@ -88,42 +216,14 @@ impl Model<6> for Standard {
     /// Eqs (3-14)..(3-19).
     #[inline]
     fn dynamics(&self, who: Player, x: &[f64; 6], u: &Lift) -> [f64; 6] {
-        let a = self.ac(who);
-        let (v, gamma, chi) = (x[3], x[4], x[5]);
-        let (sg, cg) = sin_cos(gamma);
-        let (sc, cc) = sin_cos(chi);
-        let (sm, cm) = sin_cos(u.mu);
-        let lift = a.k_d * v * u.cl;
-        [
-            v * cg * cc,
-            v * cg * sc,
-            v * sg,
-            a.k_t - a.k_d * (a.k_0 + a.k_i * u.cl * u.cl) * v * v - self.g * sg,
-            lift * cm - self.g * cg / v,
-            lift * sm / cg,
-        ]
+        self.dynamics_of(who, x, (u.cl, u.mu))
     }
 
     /// Eqs (4-45)..(4-50) (with the misprints of (4-48) corrected: the g cos gamma / V^2 and
     /// C_L cos mu terms carry lambda_gamma). Derived afresh from H_P = lambda . f.
     #[inline]
     fn costate_rate(&self, who: Player, x: &[f64; 6], l: &[f64; 6], u: &Lift) -> [f64; 6] {
-        let a = self.ac(who);
-        let g = self.g;
-        let (v, gamma, chi) = (x[3], x[4], x[5]);
-        let (sg, cg) = sin_cos(gamma);
-        let (sc, cc) = sin_cos(chi);
-        let (sm, cm) = sin_cos(u.mu);
-        let (lx, ly, lz, lv, lg, lc) = (l[0], l[1], l[2], l[3], l[4], l[5]);
-        let cd = a.k_0 + a.k_i * u.cl * u.cl;
-        let lam_v = -(lx * cg * cc + ly * cg * sc + lz * sg - 2.0 * lv * a.k_d * cd * v
-            + lg * (a.k_d * u.cl * cm + g * cg / (v * v))
-            + lc * a.k_d * u.cl * sm / cg);
-        let lam_gamma = lx * v * sg * cc + ly * v * sg * sc - lz * v * cg + lv * g * cg
-            - lg * g * sg / v
-            - lc * a.k_d * v * u.cl * sm * sg / (cg * cg);
-        let lam_chi = lx * v * cg * sc - ly * v * cg * cc;
-        [0.0, 0.0, 0.0, lam_v, lam_gamma, lam_chi]
+        self.costate_rate_of(who, x, l, (u.cl, u.mu))
     }
 
     /// Eqs (4-24)..(4-31) and (4-36)..(4-41), in the equivalent form: the lift vector
@@ -135,7 +235,7 @@ impl Model<6> for Standard {
     /// C_Lmax, and C_Lmax otherwise.
     #[inline]
     fn optimal_control(&self, who: Player, x: &[f64; 6], l: &[f64; 6]) -> Option<Lift> {
-        self.lift(who, x, l, None)
+        self.lift_of(who, x, l, None).map(|(cl, mu)| Lift { cl, mu })
     }
 
     #[inline]
@@ -146,12 +246,11 @@ impl Model<6> for Standard {
         l: &[f64; 6],
         saturated: bool,
     ) -> Option<Lift> {
-        self.lift(who, x, l, Some(saturated))
+        self.lift_of(who, x, l, Some(saturated))
+            .map(|(cl, mu)| Lift { cl, mu })
     }
 
-    /// Fused Eqs (3-14)..(3-19), (4-45)..(4-50) and the optimal lift: the trigonometric
-    /// functions of gamma and chi are taken once and the lift enters through
-    /// w = C_L (cos mu, sin mu), without forming mu.
+    /// [`Standard::minimax_rates_of`] over f64.
     #[inline]
     fn minimax_rates(
         &self,
@@ -160,41 +259,7 @@ impl Model<6> for Standard {
         l: &[f64; 6],
         branch: Option<bool>,
     ) -> ([f64; 6], [f64; 6]) {
-        let (lx, ly, lz, lv, lg, lc) = (l[0], l[1], l[2], l[3], l[4], l[5]);
-        if lv == 0.0 && lg == 0.0 && lc == 0.0 {
-            // t_f: the limit of the controls (rare; the general path).
-            let u = self.optimal_control_limit(who, x, l).unwrap_or_default();
-            return (self.dynamics(who, x, &u), self.costate_rate(who, x, l, &u));
-        }
-        let ac = self.ac(who);
-        let g = self.g;
-        let (v, gamma, chi) = (x[3], x[4], x[5]);
-        let (sg, cg) = sin_cos(gamma);
-        let (sc, cc) = sin_cos(chi);
-        let (c, d) = self
-            .lift_vector(who, v, cg, l, branch)
-            .unwrap_or((0.0, [1.0, 0.0]));
-        // w = C_L (cos mu, sin mu).
-        let (wc, ws) = (c * d[0], c * d[1]);
-        let cl2 = c * c;
-        let cd = ac.k_0 + ac.k_i * cl2;
-        let (vcg, vsg) = (v * cg, v * sg);
-        let f = [
-            vcg * cc,
-            vcg * sc,
-            vsg,
-            ac.k_t - ac.k_d * cd * v * v - g * sg,
-            ac.k_d * v * wc - g * cg / v,
-            ac.k_d * v * ws / cg,
-        ];
-        let lam_v = -(lx * cg * cc + ly * cg * sc + lz * sg - 2.0 * lv * ac.k_d * cd * v
-            + lg * (ac.k_d * wc + g * cg / (v * v))
-            + lc * ac.k_d * ws / cg);
-        let lam_gamma = lx * vsg * cc + ly * vsg * sc - lz * vcg + lv * g * cg
-            - lg * g * sg / v
-            - lc * ac.k_d * v * ws * sg / (cg * cg);
-        let lam_chi = lx * vcg * sc - ly * vcg * cc;
-        (f, [0.0, 0.0, 0.0, lam_v, lam_gamma, lam_chi])
+        self.minimax_rates_of(who, x, l, branch)
     }
 
     fn max_force(&self, who: Player, x: &[f64; 6]) -> f64 {

@@ -73,7 +73,6 @@
 //!   [`verify`] (verification, folds), [`jacobi`] (conjugate points);
 //! - this module: the options, the answer types and the [`Shooter`] front door.
 
-pub mod ad;
 pub mod branch;
 pub mod continuation;
 pub mod guess;

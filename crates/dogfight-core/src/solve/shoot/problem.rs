@@ -6,7 +6,7 @@
 //! problem only through the [`Residual`] trait, and count its evaluations in their
 //! [`Meter`].
 
-use crate::ad::Dual;
+use crate::ad::{Dual, Real};
 use crate::game::TerminalParams;
 use crate::model::{Lift, Model, Standard};
 use crate::ode::{self, OdeSystem};
@@ -15,7 +15,6 @@ use crate::solve::limits::{capture_margin, Limits};
 use crate::solve::segments::{self, AtCap, Branched, End, PathState, Watches};
 use crate::Player;
 
-use super::ad;
 use super::termination::{Infeasible, Meter};
 
 /// Number of unknowns and of equations: S1..S7 and T.
@@ -83,21 +82,13 @@ impl Meter {
 /// about the vertical: r_E - r_P in the pursuer's heading frame, V_P, gamma_P, V_E,
 /// gamma_E, chi_E - chi_P (not wrapped).
 pub fn invariants(xp: &[f64; 6], xe: &[f64; 6]) -> [f64; NX] {
-    let d = |i: usize| Dual::<1>::cst(xe[i] - xp[i]);
-    let q = invariants_dual(
-        [d(0), d(1), d(2)],
-        &xp.map(Dual::<1>::cst),
-        &xe.map(Dual::<1>::cst),
-    );
-    q.map(|v| v.re)
+    let d = [xe[0] - xp[0], xe[1] - xp[1], xe[2] - xp[2]];
+    invariants_of(d, xp, xe)
 }
 
+/// [`invariants`] over any [`Real`], with `d` = r_E - r_P.
 #[inline]
-fn invariants_dual<const K: usize>(
-    d: [Dual<K>; 3],
-    xp: &[Dual<K>; 6],
-    xe: &[Dual<K>; 6],
-) -> [Dual<K>; NX] {
+fn invariants_of<R: Real>(d: [R; 3], xp: &[R; 6], xe: &[R; 6]) -> [R; NX] {
     let (s, c) = xp[5].sin_cos();
     [
         c * d[0] + s * d[1],
@@ -221,7 +212,9 @@ impl OdeSystem<Var> for Sys<'_> {
                     l[j].eps[k] = y[b + 1 + k][j + 6];
                 }
             }
-            let (f, g) = ad::standard_rates(self.m, who, &x, &l, self.branch[who.index()]);
+            let (f, g) = self
+                .m
+                .minimax_rates_of(who, &x, &l, self.branch[who.index()]);
             for j in 0..6 {
                 dy[b][j] = f[j].re;
                 dy[b][j + 6] = g[j].re;
@@ -255,29 +248,7 @@ impl Bvp<'_> {
             return Err(Infeasible::Terminal);
         }
         let v: [Dual<7>; 7] = core::array::from_fn(|k| Dual::var(s[k], k));
-        let big_r = self.capture_radius;
-        let (s3s, s3c) = v[2].sin_cos();
-        let (s4s, s4c) = v[3].sin_cos();
-        let pos_e = [s3c * s4c * big_r, s3c * s4s * big_r, s3s * big_r];
-        let vel = |speed: Dual<7>, gamma: Dual<7>, chi: Dual<7>| {
-            let (sg, cg) = gamma.sin_cos();
-            let (sc, cc) = chi.sin_cos();
-            [speed * cg * cc, speed * cg * sc, speed * sg]
-        };
-        let z = Dual::cst(0.0);
-        let vp = vel(v[0], v[1], z);
-        let ve = vel(v[4], v[5], v[6]);
-        let rv =
-            pos_e[0] * (ve[0] - vp[0]) + pos_e[1] * (ve[1] - vp[1]) + pos_e[2] * (ve[2] - vp[2]);
-        if rv.re >= 0.0 || !rv.re.is_finite() {
-            return Err(Infeasible::Terminal);
-        }
-        let two_nu = -1.0 / rv;
-        let lp = [-two_nu * pos_e[0], -two_nu * pos_e[1], -two_nu * pos_e[2]];
-        let p = [z, z, z, v[0], v[1], z, lp[0], lp[1], lp[2], z, z, z];
-        let e = [
-            pos_e[0], pos_e[1], pos_e[2], v[4], v[5], v[6], -lp[0], -lp[1], -lp[2], z, z, z,
-        ];
+        let [p, e] = TerminalParams::terminal_augmented(&v, self.capture_radius).ok_or(Infeasible::Terminal)?;
         // Controls 0/0 even in the limit (Error::SingularTerminal).
         for (who, y) in [(Player::Pursuer, &p), (Player::Evader, &e)] {
             let x: [f64; 6] = core::array::from_fn(|j| y[j].re);
@@ -361,7 +332,7 @@ impl Bvp<'_> {
         };
         let (xp, xe) = (xd(0), xd(1));
         let d = [xe[0] - xp[0], xe[1] - xp[1], xe[2] - xp[2]];
-        let q = invariants_dual(d, &xp, &xe);
+        let q = invariants_of(d, &xp, &xe);
         let mut dq = [[0.0; NX]; NX];
         for (row, qi) in dq.iter_mut().zip(&q) {
             *row = qi.eps;
@@ -489,4 +460,92 @@ pub(crate) fn normalise(x: &mut [f64; NX]) {
 /// The largest absolute component.
 pub(crate) fn inf_norm<const N: usize>(f: &[f64; N]) -> f64 {
     f.iter().fold(0.0f64, |a, v| a.max(v.abs()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::game::THESIS_RUNS;
+    use crate::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
+    use crate::solve::shoot::{ShootOptions, Shooter};
+    use crate::GameParams;
+
+    fn model() -> Standard {
+        Standard::new(&GameParams::default())
+    }
+
+    /// The start of the backward path of terminal parameters `s`.
+    fn start_of(s: [f64; 7], duration: f64) -> [[f64; 6]; 2] {
+        let t = TerminalParams::new(s).terminal_state(5000.0);
+        let o = BackwardOptions {
+            record: Record::Ends,
+            ..Default::default()
+        };
+        let p = BackwardProblem::new(model(), t, 5000.0, duration, o).unwrap();
+        let sol = backward::solve(&p);
+        assert_eq!(sol.stop, Stop::Completed);
+        [sol.start.y[0], sol.start.y[2]]
+    }
+
+    #[test]
+    fn sensitivities_match_finite_differences_of_the_shooting_map() {
+        let mut o = ShootOptions::default();
+        o.ode.rtol = 1e-12;
+        o.ode.atol = 1e-12;
+        let shooter = Shooter::new(model(), 5000.0, o).unwrap();
+        for (run, s) in THESIS_RUNS.iter().enumerate() {
+            let start = start_of(*s, 10.0);
+            let target = shooter.target(&start).unwrap();
+            let p = shooter.at(&target);
+            // A point off the solution, so that the residual is not zero.
+            let x: [f64; NX] =
+                core::array::from_fn(|k| if k < 7 { s[k] * 1.01 + 0.002 } else { 8.5 });
+            let jac = p.evaluate(&x, true).unwrap().jacobian.unwrap();
+            for k in 0..NX {
+                let h = 1e-5 * x[k].abs().max(0.1);
+                let mut a = x;
+                a[k] += h;
+                let mut b = x;
+                b[k] -= h;
+                let fa = p.evaluate(&a, false).unwrap().f;
+                let fb = p.evaluate(&b, false).unwrap().f;
+                let col_scale = (0..NX).fold(0.0f64, |m, i| m.max(jac[i][k].abs()));
+                for i in 0..NX {
+                    let fd = (fa[i] - fb[i]) / (2.0 * h);
+                    assert!(
+                        (fd - jac[i][k]).abs() <= 1e-5 * col_scale,
+                        "run {} d f{i} / d x{k}: fd {fd} exact {}",
+                        run + 1,
+                        jac[i][k]
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn infeasible_points_are_classified() {
+        let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
+        let start = start_of(THESIS_RUNS[0], 10.0);
+        let p = shooter.at(&shooter.target(&start).unwrap());
+        let mut x: [f64; NX] = core::array::from_fn(|k| if k < 7 { THESIS_RUNS[0][k] } else { 10.0 });
+        assert!(p.evaluate(&x, false).is_ok());
+        // T not positive, a speed outside the limits, an opening terminal state.
+        x[7] = -1.0;
+        assert_eq!(p.evaluate(&x, false).unwrap_err(), Infeasible::Terminal);
+        x[7] = 10.0;
+        x[0] = 5000.0;
+        assert_eq!(p.evaluate(&x, true).unwrap_err(), Infeasible::Terminal);
+        x[0] = 1200.0;
+        x[3] = core::f64::consts::PI; // the evader behind the pursuer, flying away
+        x[6] = core::f64::consts::PI;
+        assert_eq!(p.evaluate(&x, false).unwrap_err(), Infeasible::Terminal);
+        // A 40 s path of Run 1 leaves the domain (speeds run away in backward time) or
+        // enters the sphere.
+        let mut long = x;
+        long[3] = THESIS_RUNS[0][3];
+        long[6] = THESIS_RUNS[0][6];
+        long[7] = 40.0;
+        assert_eq!(p.evaluate(&long, false).unwrap_err(), Infeasible::Path);
+    }
 }
