@@ -247,10 +247,11 @@ impl TerminalState {
     /// at t_f (Eqs 4-61..4-63). Requires a closing state (`r . v < 0`, so nu > 0).
     pub fn position_costates(&self) -> Result<[[f64; 3]; 2], Error> {
         self.check_usable()?;
-        let lp = position_costate(&self.relative_position(), &self.relative_velocity())
-            .ok_or(Error::NotClosing {
+        let lp = position_costate(&self.relative_position(), &self.relative_velocity()).ok_or(
+            Error::NotClosing {
                 range_rate: self.range_rate(),
-            })?;
+            },
+        )?;
         Ok([lp, [-lp[0], -lp[1], -lp[2]]])
     }
 

@@ -48,6 +48,14 @@ impl Default for Aircraft {
 }
 
 impl Aircraft {
+    /// The aircraft's maximum specific lift force at speed `v`, F = k_D V^2 C_Lmax, ft/s^2
+    /// (Eqs 6-99, 7-6): the maneuvering force the vectogram model and the vectogram-based
+    /// laws attribute to it.
+    #[inline]
+    pub fn max_lift_force(&self, v: f64) -> f64 {
+        self.k_d * v * v * self.cl_max
+    }
+
     /// Checks every constant; `prefix` names the aircraft in the error (`pursuer`/`evader`).
     pub fn validate(&self, prefix: &str) -> Result<(), Error> {
         let f = |name: &str| format!("{prefix}.{name}");

@@ -7,11 +7,11 @@
 mod common;
 
 use common::Rng;
+use dogfight_core::ad::Dual;
 use dogfight_core::game::THESIS_RUNS;
+use dogfight_core::geom::wrap_angle as wrap;
 use dogfight_core::model::{Model, Standard};
 use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
-use dogfight_core::ad::Dual;
-use dogfight_core::geom::wrap_angle as wrap;
 use dogfight_core::solve::shoot::{
     saddle_index, Budget, Extremal, Method, ShootOptions, Shooter, SolveError, Termination,
 };

@@ -151,8 +151,8 @@ pub trait Model<const N: usize>: Clone + Send + Sync {
     }
 
     /// The magnitude F of the specific maneuvering force the vectogram-based laws attribute to
-    /// the aircraft in state `x`: its maximum specific lift k_D V^2 C_Lmax (Eqs 6-99, 7-6), or
-    /// the vectogram model's own F.
+    /// the aircraft in state `x`: its maximum specific lift k_D V^2 C_Lmax
+    /// ([`crate::Aircraft::max_lift_force`], Eqs 6-99, 7-6), or the vectogram model's own F.
     fn max_force(&self, who: Player, x: &[f64; N]) -> f64;
 
     /// Whether the model is singular in vertical flight (|gamma| = 90 deg: Eqs 3-19, 3-24

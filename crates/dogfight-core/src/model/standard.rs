@@ -174,7 +174,10 @@ impl Standard {
         if lv.re() == 0.0 && lg.re() == 0.0 && lc.re() == 0.0 {
             // t_f: the limit of the controls (rare; the general path).
             let u = self.control_limit_of(who, x, l).unwrap_or((z, z));
-            return (self.dynamics_of(who, x, u), self.costate_rate_of(who, x, l, u));
+            return (
+                self.dynamics_of(who, x, u),
+                self.costate_rate_of(who, x, l, u),
+            );
         }
         let ac = self.ac(who);
         let g = self.g;
@@ -235,7 +238,8 @@ impl Model<6> for Standard {
     /// C_Lmax, and C_Lmax otherwise.
     #[inline]
     fn optimal_control(&self, who: Player, x: &[f64; 6], l: &[f64; 6]) -> Option<Lift> {
-        self.lift_of(who, x, l, None).map(|(cl, mu)| Lift { cl, mu })
+        self.lift_of(who, x, l, None)
+            .map(|(cl, mu)| Lift { cl, mu })
     }
 
     #[inline]
@@ -262,9 +266,9 @@ impl Model<6> for Standard {
         self.minimax_rates_of(who, x, l, branch)
     }
 
+    /// [`Aircraft::max_lift_force`] at the aircraft's speed.
     fn max_force(&self, who: Player, x: &[f64; 6]) -> f64 {
-        let a = self.ac(who);
-        a.k_d * x[3] * x[3] * a.cl_max
+        self.ac(who).max_lift_force(x[3])
     }
 
     /// rho - 2 max(-s lambda_V, 0) k_I V C_Lmax, with rho = |(lambda_gamma, lambda_chi /

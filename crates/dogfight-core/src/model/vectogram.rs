@@ -87,7 +87,7 @@ impl Vectogram {
     /// The model whose forces are each aircraft's `force` where given, else
     /// F = k_D V^2 C_Lmax at the speed V given here (pursuer, evader).
     pub fn from_speeds(params: &crate::GameParams, speeds: [f64; 2]) -> Self {
-        let f = |a: &crate::Aircraft, v: f64| a.force.unwrap_or(a.k_d * v * v * a.cl_max);
+        let f = |a: &crate::Aircraft, v: f64| a.force.unwrap_or(a.max_lift_force(v));
         Vectogram::new([f(&params.pursuer, speeds[0]), f(&params.evader, speeds[1])])
     }
 }

@@ -82,10 +82,9 @@ impl Model<5> for ZeroG {
         ))
     }
 
+    /// [`crate::Aircraft::max_lift_force`] at the model's fixed speed.
     fn max_force(&self, who: Player, _x: &[f64; 5]) -> f64 {
-        let a = &self.aircraft[who.index()];
-        let v = self.speed[who.index()];
-        a.k_d * v * v * a.cl_max
+        self.aircraft[who.index()].max_lift_force(self.speed[who.index()])
     }
 
     fn kinematics(&self, who: Player, x: &[f64; 5]) -> Kinematics {

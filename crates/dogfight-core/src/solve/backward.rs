@@ -396,7 +396,8 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
     let mut prev_margin = 0.0;
     let mut last_good = (0.0, y0);
     let watch_entry = opts.through_capture_sphere;
-    let mut on_step = |s: &mut StepView<'_, Augmented<N>, MinimaxSystem<'_, M, N>>, _: &[Option<bool>; 2]| {
+    let mut on_step = |s: &mut StepView<'_, Augmented<N>, MinimaxSystem<'_, M, N>>,
+                       _: &[Option<bool>; 2]| {
         let (t, y) = (s.t(), *s.y());
         last_good = (t, y);
         let (h_p, h_e) = sample_sys.hamiltonian_parts(&y);
@@ -450,7 +451,9 @@ pub fn solve<M: Model<N>, const N: usize>(problem: &BackwardProblem<M, N>) -> Ba
                     1 => Stop::MinSpeed { player: who },
                     _ => Stop::VerticalFlight { player: who },
                 },
-                End::TooManySwitches => unreachable!("the backward solver ignores switches at the cap"),
+                End::TooManySwitches => {
+                    unreachable!("the backward solver ignores switches at the cap")
+                }
             };
             (out.t, out.y, stop, out.stats)
         }

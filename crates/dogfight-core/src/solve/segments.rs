@@ -181,9 +181,7 @@ impl<M: Model<N>, S: PathState<N>, const N: usize> EventFn<S> for Event<'_, M, N
                 which,
                 limits,
             } => domain_margins(*model, *who, y.state(who.index()), limits)[*which],
-            Watch::Capture { r2, offset } => {
-                capture_margin(y.state(0), y.state(1), *r2) - *offset
-            }
+            Watch::Capture { r2, offset } => capture_margin(y.state(0), y.state(1), *r2) - *offset,
             Watch::Switch { model, who } => {
                 let i = who.index();
                 model
@@ -229,9 +227,11 @@ where
     if let Some((r2, offset)) = watches.capture {
         list.push(Event(Watch::Capture { r2, offset }));
     }
-    let has_switch = Player::BOTH
-        .iter()
-        .any(|&w| model.control_switch(w, y0.state(w.index()), y0.costate(w.index())).is_some());
+    let has_switch = Player::BOTH.iter().any(|&w| {
+        model
+            .control_switch(w, y0.state(w.index()), y0.costate(w.index()))
+            .is_some()
+    });
     if has_switch {
         for who in Player::BOTH {
             list.push(Event(Watch::Switch { model, who }));
@@ -254,18 +254,10 @@ where
                 .iter_mut()
                 .map(|w| w as &mut dyn EventFn<S>)
                 .collect();
-            ode::integrate(
-                sys,
-                t0,
-                y_seg,
-                -duration,
-                &opts,
-                &mut events,
-                &mut |s| {
-                    last_h = (s.t() - s.t_prev()).abs();
-                    on_step(s, &held);
-                },
-            )
+            ode::integrate(sys, t0, y_seg, -duration, &opts, &mut events, &mut |s| {
+                last_h = (s.t() - s.t_prev()).abs();
+                on_step(s, &held);
+            })
         };
         let out = match r {
             Ok(out) => out,

@@ -17,8 +17,8 @@ use crate::linalg::{smallest_left_singular, solve_dense};
 
 use super::newton::{self, NewtonOptions};
 use super::problem::{inf_norm, AtTarget, Residual, Target, NX};
-use super::termination::{Infeasible, Meter, Termination};
 use super::search::{same_extremal, NEWTON_ITERATIONS};
+use super::termination::{Infeasible, Meter, Termination};
 use super::{Extremal, Method, Shooter};
 
 /// A curve H(y) = 0 in R^M, H with N = M - 1 components.
@@ -167,10 +167,7 @@ pub(crate) struct Ray<'a> {
 }
 
 impl Curve<NX, { NX + 1 }> for Ray<'_> {
-    fn eval(
-        &self,
-        y: &[f64; NX + 1],
-    ) -> Result<([f64; NX], [[f64; NX + 1]; NX]), Infeasible> {
+    fn eval(&self, y: &[f64; NX + 1]) -> Result<([f64; NX], [[f64; NX + 1]; NX]), Infeasible> {
         let x: [f64; NX] = core::array::from_fn(|k| y[k] * ARC_SCALE[k]);
         let ev = self.problem.evaluate(&x, true)?;
         let mut g = ev.f;

@@ -298,7 +298,11 @@ mod tests {
         )
         .unwrap();
         assert!((s.x[0] - 2.0).abs() < 1e-14, "{:?}", s.x);
-        assert!(s.iterations >= 10, "the step caps make it work: {}", s.iterations);
+        assert!(
+            s.iterations >= 10,
+            "the step caps make it work: {}",
+            s.iterations
+        );
     }
 
     #[test]

@@ -102,8 +102,8 @@ use problem::{inf_norm, normalise, AtTarget, Bvp};
 pub use problem::{invariants, Residual, Target, NX};
 pub(crate) use search::same_unknowns;
 pub use search::{saddle_index, Found, Search, Stage, StageReport, SADDLE_RULE};
-pub use termination::{Budget, Infeasible, Termination};
 use termination::Meter;
+pub use termination::{Budget, Infeasible, Termination};
 pub use verify::Verification;
 
 /// How to solve.

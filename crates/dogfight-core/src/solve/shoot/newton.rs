@@ -237,7 +237,11 @@ mod tests {
         let s = solve(&FREE, &[2.0, 0.5], &options(), &mut m).unwrap();
         let r = core::f64::consts::FRAC_1_SQRT_2;
         assert_eq!(s.termination, Termination::Converged);
-        assert!((s.x[0] - r).abs() < 1e-15 && (s.x[1] - r).abs() < 1e-15, "{:?}", s.x);
+        assert!(
+            (s.x[0] - r).abs() < 1e-15 && (s.x[1] - r).abs() < 1e-15,
+            "{:?}",
+            s.x
+        );
         assert!(s.iterations <= 7, "{} iterations", s.iterations);
         assert_eq!(m.iterations, s.iterations);
         // One evaluation at the start plus at least one per iteration.

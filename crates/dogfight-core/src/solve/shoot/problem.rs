@@ -248,7 +248,8 @@ impl Bvp<'_> {
             return Err(Infeasible::Terminal);
         }
         let v: [Dual<7>; 7] = core::array::from_fn(|k| Dual::var(s[k], k));
-        let [p, e] = TerminalParams::terminal_augmented(&v, self.capture_radius).ok_or(Infeasible::Terminal)?;
+        let [p, e] = TerminalParams::terminal_augmented(&v, self.capture_radius)
+            .ok_or(Infeasible::Terminal)?;
         // Controls 0/0 even in the limit (Error::SingularTerminal).
         for (who, y) in [(Player::Pursuer, &p), (Player::Evader, &e)] {
             let x: [f64; 6] = core::array::from_fn(|j| y[j].re);
@@ -528,7 +529,8 @@ mod tests {
         let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
         let start = start_of(THESIS_RUNS[0], 10.0);
         let p = shooter.at(&shooter.target(&start).unwrap());
-        let mut x: [f64; NX] = core::array::from_fn(|k| if k < 7 { THESIS_RUNS[0][k] } else { 10.0 });
+        let mut x: [f64; NX] =
+            core::array::from_fn(|k| if k < 7 { THESIS_RUNS[0][k] } else { 10.0 });
         assert!(p.evaluate(&x, false).is_ok());
         // T not positive, a speed outside the limits, an opening terminal state.
         x[7] = -1.0;

@@ -400,7 +400,8 @@ impl Shooter {
             while k < found.len() && rays.exhausted().is_none() {
                 let from = found[k].clone();
                 let (i0, e0) = (rays.iterations, rays.evaluations);
-                for (ray, (termination, e)) in self.branches(target, &from, &mut rays)
+                for (ray, (termination, e)) in self
+                    .branches(target, &from, &mut rays)
                     .into_iter()
                     .enumerate()
                 {

@@ -160,4 +160,3 @@ pub(crate) fn sign_changes(d: impl Iterator<Item = f64>) -> usize {
         .collect();
     signs.windows(2).filter(|w| w[0] != w[1]).count()
 }
-
