@@ -94,7 +94,7 @@ use crate::linalg::Lu;
 use crate::model::{Lift, Model, Standard};
 use crate::ode;
 use crate::solve::backward::Augmented;
-use crate::solve::limits::Limits;
+use crate::solve::limits::{domain_margins, Limits};
 use crate::Player;
 
 pub use newton::{LineSearch, NewtonOptions, StepCaps};
@@ -447,7 +447,8 @@ impl Shooter {
             let f = self.model.flight(who, x);
             self.model.state(who, &f, who.name())?;
             let lim = &self.options.limits;
-            if !(f.speed > lim.min_speed && f.speed < lim.max_speed) {
+            let m = domain_margins(&self.model, who, x, lim);
+            if !(m[0] > 0.0 && m[1] > 0.0) {
                 return Err(Error::field(
                     format!("{}.speed", who.name()),
                     format!(

@@ -11,7 +11,7 @@ use crate::game::TerminalParams;
 use crate::model::{Lift, Model, Standard};
 use crate::ode::{self, OdeSystem};
 use crate::solve::backward::Augmented;
-use crate::solve::limits::{capture_margin, Limits};
+use crate::solve::limits::{capture_margin, domain_margins, Limits};
 use crate::solve::segments::{self, AtCap, Branched, End, PathState, Watches};
 use crate::Player;
 
@@ -238,14 +238,15 @@ impl Bvp<'_> {
         if tp.validate().is_err() || s[2].abs() >= core::f64::consts::FRAC_PI_2 {
             return Err(Infeasible::Terminal);
         }
-        if !(s[0] > self.limits.min_speed
-            && s[0] < self.limits.max_speed
-            && s[4] > self.limits.min_speed
-            && s[4] < self.limits.max_speed
-            && s[1].abs() < self.limits.max_abs_gamma
-            && s[5].abs() < self.limits.max_abs_gamma)
-        {
-            return Err(Infeasible::Terminal);
+        // Both terminal flights inside the domain limits.
+        for (who, v, gamma) in [(Player::Pursuer, s[0], s[1]), (Player::Evader, s[4], s[5])] {
+            let x = [0.0, 0.0, 0.0, v, gamma, 0.0];
+            if !domain_margins(self.model, who, &x, &self.limits)
+                .iter()
+                .all(|m| *m > 0.0)
+            {
+                return Err(Infeasible::Terminal);
+            }
         }
         let v: [Dual<7>; 7] = core::array::from_fn(|k| Dual::var(s[k], k));
         let [p, e] = TerminalParams::terminal_augmented(&v, self.capture_radius)
