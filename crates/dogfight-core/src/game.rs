@@ -289,7 +289,7 @@ pub fn terminal_position<R: Real>((s3s, s3c): (R, R), (s4s, s4c): (R, R), r: f64
 #[inline]
 pub fn position_costate<R: Real>(r: &[R; 3], v: &[R; 3]) -> Option<[R; 3]> {
     let rv = r[0] * v[0] + r[1] * v[1] + r[2] * v[2];
-    if !(rv.re() < 0.0) {
+    if rv.re() >= 0.0 || rv.re().is_nan() {
         return None;
     }
     let two_nu = R::cst(-1.0) / rv;

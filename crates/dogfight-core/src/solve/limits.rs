@@ -54,7 +54,7 @@ impl Limits {
 pub(crate) const LIMIT_FIELDS: [&str; 3] = ["max_speed", "min_speed", "max_abs_gamma"];
 
 /// Margins of the domain limits (positive inside): max speed, min speed, gamma.
-pub(crate) fn domain_margins<M: Model<N>, const N: usize>(
+pub fn domain_margins<M: Model<N>, const N: usize>(
     model: &M,
     who: Player,
     x: &[f64; N],
@@ -75,7 +75,7 @@ pub(crate) fn domain_margins<M: Model<N>, const N: usize>(
 /// (|r_E - r_P|^2 - R^2) / R^2 for the players' states `xp`, `xe` (positions first) and
 /// `r2` = R^2: negative inside the capture sphere (Eq. 2-13).
 #[inline]
-pub(crate) fn capture_margin<const N: usize>(xp: &[f64; N], xe: &[f64; N], r2: f64) -> f64 {
+pub fn capture_margin<const N: usize>(xp: &[f64; N], xe: &[f64; N], r2: f64) -> f64 {
     let d = sub(&[xe[0], xe[1], xe[2]], &[xp[0], xp[1], xp[2]]);
     dot(&d, &d) / r2 - 1.0
 }

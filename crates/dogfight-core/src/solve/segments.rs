@@ -34,7 +34,7 @@ pub enum AtCap {
     /// Stop watching the switch functions and integrate the rest of the path with the
     /// branches held (the backward solver: a path is always returned).
     IgnoreSwitches,
-    /// End the path with [`End::TooManySwitches`] at the next switch (the shooting solver:
+    /// End the path at the next switch (the shooting solver:
     /// such a trial point has no residual).
     Reject,
 }
@@ -111,6 +111,10 @@ pub(crate) fn terminal_branches<M: Model<N>, S: PathState<N>, const N: usize>(
     });
     branches_at(model, y0, hint)
 }
+
+/// What [`integrate`] shows the caller of each accepted step: the step, and the branches
+/// held on it.
+pub(crate) type OnStep<'a, S, F> = dyn FnMut(&mut StepView<'_, S, F>, &[Option<bool>; 2]) + 'a;
 
 /// How a path ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -202,7 +206,7 @@ pub(crate) fn integrate<M, S, F, const N: usize>(
     y0: S,
     duration: f64,
     ode_options: &ode::Options,
-    on_step: &mut dyn FnMut(&mut StepView<'_, S, F>, &[Option<bool>; 2]),
+    on_step: &mut OnStep<'_, S, F>,
 ) -> Result<Outcome<S>, (OdeError, ode::Stats)>
 where
     M: Model<N>,

@@ -8,9 +8,9 @@
 //! the last component lambda of y changes sign. It passes the turning points (folds) in
 //! lambda where natural continuation ([`super::continuation`]) stops.
 //!
-//! The shooting solver traces f(x) = lambda d (f the scaled residual; [`Ray`]): from an
+//! The shooting solver traces f(x) = lambda d (f the scaled residual): from an
 //! extremal (lambda = 0) along a ray d of the target, where lambda returns to 0 the curve is
-//! on another extremal through the same start, met at a fold ([`Shooter::branches`]); from
+//! on another extremal through the same start, met at a fold (branch switching); from
 //! a guess g with d = f(g) (lambda = 1) down to lambda = 0 (the Newton homotopy).
 
 use crate::linalg::{smallest_left_singular, solve_dense};
@@ -53,7 +53,7 @@ pub struct ArcOptions {
 /// tangent there oriented along `seed`), by linear interpolation between the two points
 /// around it; `Err` says why the curve ended first (its steps, arclength or the budget).
 /// Each corrector iteration counts as an iteration of `meter`, each evaluation as one.
-pub(crate) fn trace<C: Curve<N, M>, const N: usize, const M: usize>(
+pub fn trace<C: Curve<N, M>, const N: usize, const M: usize>(
     curve: &C,
     y0: &[f64; M],
     seed: &[f64; M],
@@ -138,7 +138,7 @@ pub const ARC_SCALE: [f64; NX] = [1000.0, 1.0, 1.0, 1.0, 1000.0, 1.0, 1.0, 10.0]
 /// Number of ray directions (each both ways): the left singular vectors of the smallest
 /// singular values of the Jacobian.
 pub const RAY_DIRECTIONS: usize = 4;
-/// The rays of the branch switching at folds ([`Shooter::branches`]).
+/// The rays of the branch switching at folds ([`Shooter::solve_all`]).
 pub const RAY: ArcOptions = ArcOptions {
     step: 0.05,
     max_step: 0.25,

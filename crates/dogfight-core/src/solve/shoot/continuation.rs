@@ -54,7 +54,7 @@ impl Default for NaturalOptions {
 /// Natural continuation from `x0`, exact at lambda = 0, to lambda = 1 (module docs).
 /// `newton` is the solve at lambda = 1 (its tolerance); the intermediate ones use
 /// [`NaturalOptions::intermediate_tol`]. The solution's iterations are those of all steps.
-pub(crate) fn natural<F: Family<N>, const N: usize>(
+pub fn natural<F: Family<N>, const N: usize>(
     family: &F,
     x0: &[f64; N],
     newton: &NewtonOptions<N>,
@@ -115,7 +115,7 @@ pub trait Samples<const N: usize> {
     /// The problem at one point.
     type Problem: Residual<N>;
     /// Number of points.
-    fn len(&self) -> usize;
+    fn points(&self) -> usize;
     /// The time of point `j`.
     fn time(&self, j: usize) -> f64;
     /// The problem at point `j`.
@@ -151,14 +151,14 @@ impl Default for AlongOptions {
 /// an easy solve (at most 3 iterations, up to a quarter of the points), and after a failure
 /// the continuation returns to the last solution and halves it. `newton` is the solve at
 /// point 0.
-pub(crate) fn along<S: Samples<N>, const N: usize>(
+pub fn along<S: Samples<N>, const N: usize>(
     samples: &S,
     (j0, x0): (usize, [f64; N]),
     newton: &NewtonOptions<N>,
     o: &AlongOptions,
     meter: &mut Meter,
 ) -> Result<Solution<N, <S::Problem as Residual<N>>::Extra>, Failed> {
-    let n = samples.len();
+    let n = samples.points();
     let tc = samples.time(n - 1);
     let slope = samples.slope();
     let (mut j, mut x) = (j0, x0);
@@ -341,7 +341,7 @@ mod tests {
     struct Track;
     impl Samples<1> for Track {
         type Problem = Square;
-        fn len(&self) -> usize {
+        fn points(&self) -> usize {
             11
         }
         fn time(&self, j: usize) -> f64 {

@@ -93,7 +93,7 @@ pub struct Solution<const N: usize, E> {
 }
 
 /// Newton from `x0` (module docs). The iterations and evaluations count against `meter`.
-pub(crate) fn solve<P: Residual<N>, const N: usize>(
+pub fn solve<P: Residual<N>, const N: usize>(
     p: &P,
     x0: &[f64; N],
     o: &NewtonOptions<N>,
@@ -139,10 +139,10 @@ pub(crate) fn solve<P: Residual<N>, const N: usize>(
         };
         let mut d = lu.solve(&f.map(|v| -v));
         let mut shrink = 1.0f64;
-        for k in 0..N {
+        for (k, dk) in d.iter().enumerate() {
             let cap = o.caps.cap(&x, k);
-            if d[k].abs() > cap {
-                shrink = shrink.min(cap / d[k].abs());
+            if dk.abs() > cap {
+                shrink = shrink.min(cap / dk.abs());
             }
         }
         for v in &mut d {

@@ -67,7 +67,7 @@ pub struct Evaluation<const N: usize, E> {
 
 impl Meter {
     /// Evaluates `p` at `x`, counting the evaluation.
-    pub(crate) fn evaluate<P: Residual<N>, const N: usize>(
+    pub fn evaluate<P: Residual<N>, const N: usize>(
         &mut self,
         p: &P,
         x: &[f64; N],

@@ -130,7 +130,7 @@ struct Flight<'a> {
 
 impl<'a> Samples<NX> for Flight<'a> {
     type Problem = AtTarget<'a>;
-    fn len(&self) -> usize {
+    fn points(&self) -> usize {
         self.path.len()
     }
     fn time(&self, j: usize) -> f64 {

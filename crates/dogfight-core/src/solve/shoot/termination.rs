@@ -109,9 +109,10 @@ impl Budget {
     }
 }
 
-/// The work done against a [`Budget`], and the optional deadline.
+/// The work done against a [`Budget`], and the optional deadline: what the algorithms count
+/// their iterations and evaluations in.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Meter {
+pub struct Meter {
     /// Iterations spent.
     pub iterations: usize,
     /// Evaluations spent.
@@ -166,14 +167,17 @@ impl Meter {
     }
 }
 
-/// How an algorithm failed: its own [`Termination`], the best residual it saw and whether
-/// its starting point had a residual; `cause` is the termination of the last inner
-/// Newton solve that failed (for a continuation), the classification of the failure.
+/// How an algorithm failed.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Failed {
+pub struct Failed {
+    /// Why the algorithm stopped.
     pub termination: Termination,
+    /// The termination of the last inner Newton solve that failed (for a continuation;
+    /// for Newton itself the same as `termination`): the classification of the failure.
     pub cause: Termination,
+    /// The best residual seen (infinite when the start had none).
     pub residual: f64,
+    /// Whether the starting point had a residual.
     pub feasible_start: bool,
 }
 
