@@ -44,7 +44,9 @@ impl Standard {
     /// The optimal lift as magnitude |C_L| and unit direction of w = C_L (cos mu, sin mu)
     /// (see [`Model::optimal_control`]), or `None` for 0/0. `branch` Some(saturated) fixes
     /// the branch (interior: the stationary |C_L| unclipped; saturated: C_Lmax).
-    #[inline]
+    // Always inlined: over duals, a call would pass the arrays through memory (measured
+    // with callgrind: +3 % instructions of a shooting solve).
+    #[inline(always)]
     fn lift_vector<R: Real>(
         &self,
         who: Player,
@@ -161,7 +163,7 @@ impl Standard {
     /// functions of gamma and chi are taken once and the lift enters through
     /// w = C_L (cos mu, sin mu) (Eqs 4-24..4-41), without forming mu; at t_f (the control
     /// costates zero) the controls are their limit, Eqs 4-98..4-101.
-    #[inline]
+    #[inline(always)]
     pub fn minimax_rates_of<R: Real>(
         &self,
         who: Player,

@@ -27,7 +27,7 @@ use crate::geom::dot;
 use crate::model::{Control, Flight, Model};
 use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
 use crate::quartic::time_to_go;
-use crate::solve::limits::{domain_margins, Limits};
+use crate::solve::limits::{capture_margin, domain_margins, Limits};
 use crate::strategy::{Diagnostics, Observation, Strategy};
 use crate::Player;
 
@@ -268,10 +268,9 @@ impl<M: Model<N>, const N: usize> OdeSystem<Pair<N>> for Flyer<'_, '_, M, N> {
 }
 
 enum Watch<'a, M> {
-    Capture {
-        model: &'a M,
-        r2: f64,
-    },
+    /// (|r|^2 - R^2) / R^2 ([`capture_margin`]; every model's state starts with the
+    /// position).
+    Capture { r2: f64 },
     Domain {
         model: &'a M,
         who: Player,
@@ -283,10 +282,7 @@ enum Watch<'a, M> {
 impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, M> {
     fn value(&mut self, _t: f64, y: &Pair<N>) -> f64 {
         match self {
-            Watch::Capture { model, r2 } => {
-                let (r, _) = relative(*model, y);
-                dot(&r, &r) / *r2 - 1.0
-            }
+            Watch::Capture { r2 } => capture_margin(&y[0], &y[1], *r2),
             Watch::Domain {
                 model,
                 who,
@@ -355,7 +351,7 @@ pub fn simulate<M: Model<N>, const N: usize>(
         return sol;
     }
 
-    let mut watches: Vec<Watch<'_, M>> = vec![Watch::Capture { model: m, r2 }];
+    let mut watches: Vec<Watch<'_, M>> = vec![Watch::Capture { r2 }];
     for who in Player::BOTH {
         for which in 0..3 {
             watches.push(Watch::Domain {
