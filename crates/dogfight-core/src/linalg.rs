@@ -5,14 +5,18 @@
 //! Shaped like nalgebra's `linalg/lu.rs`: a decomposition value ([`Lu`]) with
 //! [`Lu::solve`] and [`Lu::determinant`].
 //!
-//! Written here rather than taken from `nalgebra`: the matrices are `[[f64; N]; N]` on the
-//! stack (no allocation, no conversion), the pivoting is *scaled* partial pivoting with a
-//! relative singularity threshold ([`Lu::new`] refuses a pivot below 1e-13 of its row's
-//! scale), which is what the shooting solver reports as a singular Jacobian
-//! (`Termination::Singular`); nalgebra's LU pivots on unscaled magnitudes and fails only
-//! on an exact zero, so it would answer differently near folds and change the Newton
-//! iterates in their last bits. The hand-written factorisation is about 40 lines, tested on
-//! constructed matrices below; `nalgebra` would add its dependency tree to the core for it.
+//! Written here rather than taken from `nalgebra`, after measuring: nalgebra 0.33's
+//! `SMatrix::lu` + `solve` + `determinant` is about 15 % faster on these sizes (0.52 vs
+//! 0.60 us at 8 x 8, 0.70 vs 0.80 us at 9 x 9, a loaded 2-core machine), which is
+//! immaterial beside the path integration of every Newton iteration (about 1 ms). What
+//! decides is the pivoting: this one is *scaled* partial pivoting with a relative
+//! singularity threshold ([`Lu::new`] refuses a pivot below 1e-13 of its row's scale),
+//! which is what the shooting solver reports as a singular Jacobian
+//! (`Termination::Singular`); nalgebra pivots on unscaled magnitudes and fails only on an
+//! exact zero, so it would answer differently near folds and change the Newton iterates
+//! in their last bits. The matrices stay `[[f64; N]; N]` on the stack (no allocation, no
+//! conversion), the factorisation is about 40 lines, tested on constructed matrices below,
+//! and the core does not take nalgebra's dependency tree for it.
 //!
 //! ```
 //! use dogfight_core::linalg::{det, Lu};
