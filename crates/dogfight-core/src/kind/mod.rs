@@ -22,7 +22,8 @@
 //!   (6-96..6-98, tau the smallest valid root) captures within the smallest valid root;
 //! * the evader's m = z^ at tau_m = argmax_{tau >= 0} g makes G = max_{tau >= 0} g
 //!   non-increasing (Danskin), whatever the pursuer does: if G < 0 the range never falls
-//!   below R + |G| ([`EscapeLaw`], [`capture_margin`]).
+//!   below R + |G| ([`escape_direction`], [`capture_margin`]; the law is
+//!   [`crate::strategy::escape::EscapeLaw`]).
 //!
 //! So a start outside the sphere is in the capture region iff the quartic has a **valid
 //! positive root** (tau > 0 with R + D tau^2/2 > 0), and the Value (time to capture) is the
@@ -45,14 +46,16 @@
 pub mod barrier;
 pub mod escape;
 pub mod level_set;
+pub mod path;
 pub mod play;
+pub mod verify;
 
 use crate::error::{finite, positive, Error};
-use crate::geom::dot;
+use crate::geom::{axpy, dot, norm};
 use crate::quartic::{real_roots, Quartic, Roots};
 
 pub use barrier::{double_root_state, DoubleRoot};
-pub use escape::{capture_margin, most_dangerous_time, EscapeLaw};
+pub use escape::{capture_margin, escape_direction, most_dangerous_time};
 
 /// The parameters of the reduced game: R and D = F_P - F_E.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,17 +118,17 @@ pub fn reduce(r: [f64; 3], v: [f64; 3]) -> Reduced {
         return Reduced {
             rho,
             v_r: 0.0,
-            v_t: dot(&v, &v).sqrt(),
+            v_t: norm(&v),
         };
     }
     let v_r = dot(&r, &v) / rho;
     // v - v_r r^ computed directly (not sqrt(v.v - v_r^2), which cancels for v along r).
     let k = v_r / rho;
-    let w = [v[0] - k * r[0], v[1] - k * r[1], v[2] - k * r[2]];
+    let w = axpy(&v, -k, &r);
     Reduced {
         rho,
         v_r,
-        v_t: dot(&w, &w).sqrt(),
+        v_t: norm(&w),
     }
 }
 

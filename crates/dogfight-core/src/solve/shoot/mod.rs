@@ -80,7 +80,6 @@ pub mod jacobi;
 pub mod newton;
 pub mod problem;
 pub mod search;
-pub mod study;
 pub mod termination;
 pub mod verify;
 
@@ -100,7 +99,6 @@ use crate::Player;
 pub use newton::{LineSearch, NewtonOptions, StepCaps};
 use problem::{inf_norm, normalise, AtTarget, Bvp};
 pub use problem::{invariants, Residual, Target, NX};
-pub(crate) use search::same_unknowns;
 pub use search::{saddle_index, Found, Search, Stage, StageReport, SADDLE_RULE};
 use termination::Meter;
 pub use termination::{Budget, Infeasible, Termination};

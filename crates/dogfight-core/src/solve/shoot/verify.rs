@@ -61,8 +61,9 @@ impl Shooter {
         Some(sign_changes(p.iter().map(|(_, d)| *d)))
     }
 
-    /// det d(residual)/d(S, t) at every accepted step of the path of `x`, as (t, det).
-    pub(crate) fn det_profile(&self, x: &[f64; NX]) -> Option<Vec<(f64, f64)>> {
+    /// det d(residual)/d(S, t) at every accepted step of the path of `x`, as (t, det): the
+    /// profile whose sign changes [`Shooter::count_folds`] counts.
+    pub fn det_profile(&self, x: &[f64; NX]) -> Option<Vec<(f64, f64)>> {
         let mut out = Vec::new();
         let mut cb = |t: f64, y: &Var, branch: &[Option<bool>; 2]| {
             let (_, dq) = self.bvp().invariants_jacobian(y, branch);
