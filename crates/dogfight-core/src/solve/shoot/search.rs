@@ -319,7 +319,7 @@ impl Shooter {
                     if !found.iter().any(|f| same_extremal(f, &e)) {
                         match self.finish(e) {
                             Ok(e) => {
-                                let regular = e.folds.map_or(true, |f| f == 0);
+                                let regular = e.folds.is_none_or(|f| f == 0);
                                 report.extremal = Some(found.len());
                                 found.push(e);
                                 stop = regular && !all;
@@ -372,7 +372,7 @@ impl Shooter {
                         report.residual = e.residual;
                         match self.finish(e) {
                             Ok(e) => {
-                                let regular = e.folds.map_or(true, |f| f == 0);
+                                let regular = e.folds.is_none_or(|f| f == 0);
                                 report.extremal = Some(found.len());
                                 found.push(e);
                                 stop = regular || !all;
@@ -538,5 +538,5 @@ pub const SADDLE_RULE: &str = "Jacobi condition of the game: the saddle point is
 pub fn saddle_index(found: &[Extremal]) -> Option<usize> {
     found
         .iter()
-        .position(|e| e.folds.map_or(true, |f| f == 0) && e.verification.map_or(true, |v| v.passed))
+        .position(|e| e.folds.is_none_or(|f| f == 0) && e.verification.is_none_or(|v| v.passed))
 }
