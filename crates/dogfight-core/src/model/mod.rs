@@ -18,6 +18,7 @@ pub use standard::Standard;
 pub use vectogram::Vectogram;
 pub use zero_g::ZeroG;
 
+use crate::ad::Real;
 use crate::geom::{dot, flight_frame, sub, velocity};
 use crate::Player;
 
@@ -152,8 +153,8 @@ pub trait Model<const N: usize>: Clone + Send + Sync {
     }
 
     /// The magnitude F of the specific maneuvering force the vectogram-based laws attribute to
-    /// the aircraft in state `x`: its maximum specific lift k_D V^2 C_Lmax (Eqs 6-99, 7-6), or
-    /// the vectogram model's own F.
+    /// the aircraft in state `x`: its maximum specific lift k_D V^2 C_Lmax
+    /// ([`crate::Aircraft::max_lift_force`], Eqs 6-99, 7-6), or the vectogram model's own F.
     fn max_force(&self, who: Player, x: &[f64; N]) -> f64;
 
     /// Whether the model is singular in vertical flight (|gamma| = 90 deg: Eqs 3-19, 3-24
@@ -249,16 +250,17 @@ pub trait Model<const N: usize>: Clone + Send + Sync {
 /// (the thesis's convention, Eqs 4-17, 4-18: inverted lift is negative C_L).
 #[inline]
 pub(crate) fn lift_from_direction(c: f64, d: [f64; 2]) -> Lift {
-    if d[0] >= 0.0 {
-        Lift {
-            cl: c,
-            mu: d[1].atan2(d[0]),
-        }
+    let (cl, mu) = lift_from_direction_of(c, d);
+    Lift { cl, mu }
+}
+
+/// [`lift_from_direction`] over any [`Real`] scalar, as (C_L, mu).
+#[inline]
+pub(crate) fn lift_from_direction_of<R: Real>(c: R, d: [R; 2]) -> (R, R) {
+    if d[0].re() >= 0.0 {
+        (c, d[1].atan2(d[0]))
     } else {
-        Lift {
-            cl: -c,
-            mu: (-d[1]).atan2(-d[0]),
-        }
+        (-c, (-d[1]).atan2(-d[0]))
     }
 }
 
