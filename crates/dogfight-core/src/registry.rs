@@ -199,6 +199,34 @@ fn needs_path(name: &str, field: &str) -> Error {
     }
 }
 
+/// A boxed feedback law of model `M`.
+pub type Law<M, const N: usize> = Box<dyn Strategy<M, N>>;
+
+/// The link from a model type to its laws by name, so that code generic over the model
+/// (under [`crate::with_model!`]) can build laws from names.
+pub trait Laws<const N: usize>: crate::Model<N> + 'static {
+    /// The law `name` for the setting `field` (`pursuer` or `evader`); see [`standard_law`].
+    fn law(name: &str, field: &str) -> Result<Law<Self, N>, Error>;
+}
+
+impl Laws<6> for Standard {
+    fn law(name: &str, field: &str) -> Result<Law<Self, 6>, Error> {
+        standard_law(name, field)
+    }
+}
+
+impl Laws<5> for ZeroG {
+    fn law(name: &str, field: &str) -> Result<Law<Self, 5>, Error> {
+        zero_g_law(name, field)
+    }
+}
+
+impl Laws<6> for Vectogram {
+    fn law(name: &str, field: &str) -> Result<Law<Self, 6>, Error> {
+        vectogram_law(name, field)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -245,33 +273,5 @@ mod tests {
             names(ModelKind::ZeroG).collect::<Vec<_>>(),
             ["pure-pursuit", "open-loop"]
         );
-    }
-}
-
-/// A boxed feedback law of model `M`.
-pub type Law<M, const N: usize> = Box<dyn Strategy<M, N>>;
-
-/// The link from a model type to its laws by name, so that code generic over the model
-/// (under [`crate::with_model!`]) can build laws from names.
-pub trait Laws<const N: usize>: crate::Model<N> + 'static {
-    /// The law `name` for the setting `field` (`pursuer` or `evader`); see [`standard_law`].
-    fn law(name: &str, field: &str) -> Result<Law<Self, N>, Error>;
-}
-
-impl Laws<6> for Standard {
-    fn law(name: &str, field: &str) -> Result<Law<Self, 6>, Error> {
-        standard_law(name, field)
-    }
-}
-
-impl Laws<5> for ZeroG {
-    fn law(name: &str, field: &str) -> Result<Law<Self, 5>, Error> {
-        zero_g_law(name, field)
-    }
-}
-
-impl Laws<6> for Vectogram {
-    fn law(name: &str, field: &str) -> Result<Law<Self, 6>, Error> {
-        vectogram_law(name, field)
     }
 }

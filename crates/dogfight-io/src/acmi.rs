@@ -286,7 +286,7 @@ impl Track {
             .iter()
             .map(|u| frame(model, u.t, [&u.state[0], &u.state[1]], Some(&u.controls)))
             .collect();
-        if frames.last().map_or(true, |f| f.t < sol.end_time) {
+        if frames.last().is_none_or(|f| f.t < sol.end_time) {
             let last = sol.updates.last().map(|u| &u.controls);
             let [p, e] = &sol.final_state;
             frames.push(frame(model, sol.end_time, [p, e], last));

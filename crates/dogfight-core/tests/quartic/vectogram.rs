@@ -283,7 +283,7 @@ fn inside_and_on_the_sphere() {
     let t = time_to_go(r, [0.0, -10.0, 5.0], BIG_R, 20.0);
     assert!(!t.inside);
     assert!(t.roots.contains(&0.0), "{t:?}");
-    assert!(t.value.map_or(true, |x| x > 0.0));
+    assert!(t.value.is_none_or(|x| x > 0.0));
 }
 
 #[test]

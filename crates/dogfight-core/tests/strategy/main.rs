@@ -30,7 +30,7 @@ pub fn standard_pair(seed: u64, i: u64) -> [[f64; 6]; 2] {
     let u = g.unit_vector();
     let (gamma_los, chi_los) = (u[2].asin(), u[1].atan2(u[0]));
     let mut flight = |pos: [f64; 3]| {
-        let (gamma, chi) = if i % 2 == 0 {
+        let (gamma, chi) = if i.is_multiple_of(2) {
             (g.uniform(-1.2, 1.2), g.uniform(-3.1, 3.1))
         } else {
             let gamma = (gamma_los + g.uniform(-0.3, 0.3)).clamp(-1.2, 1.2);
