@@ -8,6 +8,7 @@
 //!
 //! Units inside: feet, seconds, radians.
 
+pub mod episode;
 pub mod error;
 pub mod game;
 pub mod geom;

@@ -5,5 +5,6 @@ pub mod backward;
 pub mod engage;
 pub mod limits;
 pub mod shoot;
+pub mod stepper;
 
 pub use limits::Limits;

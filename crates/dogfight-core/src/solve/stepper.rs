@@ -1,0 +1,302 @@
+//! A steppable engagement: both aircraft advanced one control interval at a time with
+//! controls given from outside and held over the interval (the thesis's "short time
+//! interval" of Ch. VII), for callers that choose the controls themselves, such as a
+//! reinforcement-learning environment.
+//!
+//! The shape follows diffsol's problem -> solver -> state split: an [`EngageProblem`]
+//! (model, initial states, R, options) is turned into a [`Stepper`], which owns the state
+//! (time, both states, least range, how it ended) and advances it with [`Stepper::step`].
+//! Inside an interval the motion is integrated by DOP853 ([`crate::ode::integrate`]) exactly
+//! as [`crate::solve::engage::simulate`] integrates it: the same events (capture
+//! |r_E - r_P| = R, Eq. 2-13, and the domain limits), located inside the interval by the
+//! integrator's event location, the same least-range tracking (the zero of dr/dt inside a
+//! step), the same update grid t_k = min(k dt, max_time) and the same first step size carried
+//! from the previous interval. Stepping with the controls a pair of feedback laws chooses at
+//! each update therefore reproduces `simulate` bit for bit until `simulate` would declare an
+//! escape (the stepper has no escape rule: a caller that wants one decides it itself).
+
+use crate::geom::dot;
+use crate::model::Model;
+use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
+use crate::solve::engage::{EngageProblem, Outcome};
+use crate::solve::limits::{domain_margins, Limits, LIMIT_FIELDS};
+use crate::strategy::{Decision, Observation, Strategy};
+use crate::Player;
+
+type Pair<const N: usize> = [[f64; N]; 2];
+
+/// How a stepped engagement ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum End {
+    /// The range reached R (Eq. 2-13); the time is [`Stepper::capture_time`].
+    Captured,
+    /// `max_time` was reached without capture.
+    Timeout,
+    /// `player`'s state left the domain limit `limit` (`max_speed`, `min_speed` or
+    /// `max_abs_gamma`, see [`Limits`]).
+    LeftDomain {
+        /// Whose state.
+        player: Player,
+        /// Which limit.
+        limit: &'static str,
+    },
+    /// The integrator failed (step size underflow, too many steps, non-finite values).
+    IntegratorFailure {
+        /// The integrator's message.
+        message: String,
+    },
+}
+
+impl End {
+    /// The engagement outcome of the same name as [`crate::solve::engage::simulate`] gives.
+    pub fn outcome(&self) -> Outcome {
+        match self {
+            End::Captured => Outcome::Captured,
+            End::Timeout => Outcome::Timeout,
+            End::LeftDomain { .. } | End::IntegratorFailure { .. } => Outcome::Stopped,
+        }
+    }
+
+    /// `simulate`'s `stop_detail` for the same ending (None unless stopped).
+    pub fn detail(&self) -> Option<String> {
+        match self {
+            End::LeftDomain { player, limit } => Some(format!("{player} left limits.{limit}")),
+            End::IntegratorFailure { message } => Some(format!("integrator: {message}")),
+            _ => None,
+        }
+    }
+}
+
+/// Both aircraft under held controls.
+struct Held<'a, M: Model<N>, const N: usize> {
+    model: &'a M,
+    controls: [M::Control; 2],
+}
+
+impl<M: Model<N>, const N: usize> OdeSystem<Pair<N>> for Held<'_, M, N> {
+    #[inline]
+    fn rhs(&mut self, _t: f64, y: &Pair<N>, dy: &mut Pair<N>) {
+        for who in Player::BOTH {
+            let i = who.index();
+            dy[i] = self.model.dynamics(who, &y[i], &self.controls[i]);
+        }
+    }
+}
+
+/// The events of an interval: index 0 capture, then the three domain margins of each player.
+struct Watch<'a, M> {
+    model: &'a M,
+    r2: f64,
+    limits: Limits,
+    which: usize,
+}
+
+impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, M> {
+    #[inline]
+    fn value(&mut self, _t: f64, y: &Pair<N>) -> f64 {
+        if self.which == 0 {
+            let (r, _) = crate::model::relative(self.model, &y[0], &y[1]);
+            dot(&r, &r) / self.r2 - 1.0
+        } else {
+            let who = Player::BOTH[(self.which - 1) / 3];
+            domain_margins(self.model, who, &y[who.index()], &self.limits)[(self.which - 1) % 3]
+        }
+    }
+}
+
+/// An engagement advanced one control interval at a time (module docs).
+#[derive(Debug, Clone)]
+pub struct Stepper<M, const N: usize> {
+    problem: EngageProblem<M, N>,
+    ode: ode::Options,
+    t: f64,
+    y: Pair<N>,
+    updates: u64,
+    n_updates: u64,
+    min_range: f64,
+    min_range_time: f64,
+    capture_time: Option<f64>,
+    started_inside: bool,
+    end: Option<End>,
+}
+
+impl<M: Model<N>, const N: usize> Stepper<M, N> {
+    /// The stepper at t = 0 of `problem` (validated by its constructor). A start inside or on
+    /// the capture sphere ends at once, captured at t = 0, as in `simulate`.
+    pub fn new(problem: EngageProblem<M, N>) -> Self {
+        let y = *problem.initial();
+        let opts = *problem.options();
+        let r0 = range(problem.model(), &y);
+        let inside = r0 <= problem.capture_radius();
+        Stepper {
+            ode: opts.ode,
+            t: 0.0,
+            y,
+            updates: 0,
+            n_updates: (opts.max_time / opts.dt).ceil() as u64,
+            min_range: r0,
+            min_range_time: 0.0,
+            capture_time: inside.then_some(0.0),
+            started_inside: inside,
+            end: inside.then_some(End::Captured),
+            problem,
+        }
+    }
+
+    /// The problem being stepped.
+    pub fn problem(&self) -> &EngageProblem<M, N> {
+        &self.problem
+    }
+
+    /// Time since the start, s.
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// `[x_P, x_E]` now.
+    pub fn states(&self) -> &Pair<N> {
+        &self.y
+    }
+
+    /// Control intervals stepped so far.
+    pub fn updates(&self) -> u64 {
+        self.updates
+    }
+
+    /// |r_E - r_P| now, ft.
+    pub fn range(&self) -> f64 {
+        range(self.problem.model(), &self.y)
+    }
+
+    /// Least range so far and when (located between updates by the zero of dr/dt).
+    pub fn min_range(&self) -> (f64, f64) {
+        (self.min_range, self.min_range_time)
+    }
+
+    /// When the range reached R, if it did.
+    pub fn capture_time(&self) -> Option<f64> {
+        self.capture_time
+    }
+
+    /// The start was inside (or on) the capture sphere.
+    pub fn started_inside(&self) -> bool {
+        self.started_inside
+    }
+
+    /// How it ended, or `None` while it runs.
+    pub fn end(&self) -> Option<&End> {
+        self.end.as_ref()
+    }
+
+    /// What `me` observes now (for a [`Strategy`]).
+    pub fn observation(&self, me: Player) -> Observation<'_, M, N> {
+        let i = me.index();
+        Observation {
+            t: self.t,
+            me,
+            own: &self.y[i],
+            opponent: &self.y[1 - i],
+            model: self.problem.model(),
+            capture_radius: self.problem.capture_radius(),
+        }
+    }
+
+    /// `law`'s decision for `me` now.
+    pub fn decide(&self, law: &mut dyn Strategy<M, N>, me: Player) -> Decision<M::Control> {
+        law.decide(&self.observation(me))
+    }
+
+    /// Advances one control interval, to t_k = min(k dt, max_time), with `controls`
+    /// (pursuer, evader) held, stopping inside the interval at capture or when a state
+    /// leaves the domain. Returns how the engagement ended, or `None` while it runs. Once
+    /// ended, further calls change nothing.
+    pub fn step(&mut self, controls: [M::Control; 2]) -> Option<&End> {
+        if self.end.is_some() {
+            return self.end.as_ref();
+        }
+        let model = self.problem.model();
+        let opts = self.problem.options();
+        let big_r = self.problem.capture_radius();
+        self.updates += 1;
+        let t_next = (self.updates as f64 * opts.dt).min(opts.max_time);
+        let mut watches: [Watch<'_, M>; 7] = core::array::from_fn(|which| Watch {
+            model,
+            r2: big_r * big_r,
+            limits: opts.limits,
+            which,
+        });
+        let mut events: [&mut dyn EventFn<Pair<N>>; 7] = {
+            let [a, b, c, d, e, f, g] = &mut watches;
+            [a, b, c, d, e, f, g]
+        };
+        let (mut min_r, mut min_t) = (self.min_range, self.min_range_time);
+        let mut last_h = None;
+        let mut on_step = |s: &mut StepView<'_, Pair<N>, Held<'_, M, N>>| {
+            let rv = |_t: f64, y: &Pair<N>| {
+                let (r, v) = crate::model::relative(model, &y[0], &y[1]);
+                dot(&r, &v)
+            };
+            let (ga, gb) = (rv(s.t_prev(), s.y_prev()), rv(s.t(), s.y()));
+            if ga < 0.0 && gb >= 0.0 {
+                let (tr, yr) = s.locate_root(rv, s.t_prev(), ga, s.t(), gb);
+                let rr = range(model, &yr);
+                if rr < min_r {
+                    (min_r, min_t) = (rr, tr);
+                }
+            }
+            let rb = range(model, s.y());
+            if rb < min_r {
+                (min_r, min_t) = (rb, s.t());
+            }
+            last_h = Some((s.t() - s.t_prev()).abs());
+        };
+        let mut sys = Held { model, controls };
+        let result = ode::integrate(
+            &mut sys,
+            self.t,
+            self.y,
+            t_next,
+            &self.ode,
+            &mut events,
+            &mut on_step,
+        );
+        (self.min_range, self.min_range_time) = (min_r, min_t);
+        if let Some(h) = last_h {
+            self.ode.h_init = Some(h);
+        }
+        match result {
+            Ok(out) => {
+                self.t = out.t;
+                self.y = out.y;
+                match out.stop {
+                    StopReason::Event { index: 0 } => {
+                        self.capture_time = Some(out.t);
+                        (self.min_range, self.min_range_time) = (big_r, out.t);
+                        self.end = Some(End::Captured);
+                    }
+                    StopReason::Event { index } => {
+                        self.end = Some(End::LeftDomain {
+                            player: Player::BOTH[(index - 1) / 3],
+                            limit: LIMIT_FIELDS[(index - 1) % 3],
+                        });
+                    }
+                    StopReason::Reached if self.updates >= self.n_updates => {
+                        self.end = Some(End::Timeout);
+                    }
+                    StopReason::Reached => {}
+                }
+            }
+            Err(e) => {
+                self.end = Some(End::IntegratorFailure {
+                    message: e.to_string(),
+                });
+            }
+        }
+        self.end.as_ref()
+    }
+}
+
+fn range<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>) -> f64 {
+    let (r, _) = crate::model::relative(m, &y[0], &y[1]);
+    dot(&r, &r).sqrt()
+}
