@@ -1,0 +1,732 @@
+//! The solver functions: backward, simulate, solve, backward_batch, random_terminals,
+//! capture_region. Each mirrors the CLI command of the same name (same problem, same
+//! defaults, same validation order), so that its numbers equal the CLI's bit for bit.
+
+use dogfight_core::kind::{capture_margin, classify, Axis, KindParams, Reduced};
+use dogfight_core::model::{Control, Model, ModelKind, Standard, Vectogram, ZeroG};
+use dogfight_core::solve::backward::{self as bw, BackwardOptions, BackwardProblem, BackwardSolution, Record};
+use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem};
+use dogfight_core::solve::shoot::{saddle_index, Extremal, ShootOptions, Shooter, SolveError, SADDLE_RULE};
+use dogfight_core::strategy::{self, open_loop::OpenLoop, Strategy};
+use dogfight_core::sweep::{self, BackwardSummary, Design, Draw, TerminalRanges};
+use dogfight_core::{Error as CoreError, Flight, GameParams, Player, TerminalParams};
+use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use rayon::prelude::*;
+
+use crate::{array, dict, err, flight_row, rows7, vec1};
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(backward, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(solve, m)?)?;
+    m.add_function(wrap_pyfunction!(backward_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(random_terminals, m)?)?;
+    m.add_function(wrap_pyfunction!(capture_region, m)?)?;
+    m.add_function(wrap_pyfunction!(strategies, m)?)?;
+    Ok(())
+}
+
+/// Both aircraft's constants with C_Lmax set, validated (`pursuer.cl_max: ...`).
+pub(crate) fn game(clmax: f64) -> PyResult<GameParams> {
+    let p = GameParams::default().with_cl_max(clmax);
+    p.validate().map_err(err)?;
+    Ok(p)
+}
+
+fn kind(model: &str) -> PyResult<ModelKind> {
+    model.parse::<ModelKind>().map_err(err)
+}
+
+fn terminal7(terminal: Vec<f64>) -> PyResult<TerminalParams> {
+    let s: [f64; 7] = terminal.as_slice().try_into().map_err(|_| {
+        err(CoreError::field(
+            "terminal",
+            format!("needs exactly seven numbers S1..S7, got {}", terminal.len()),
+        ))
+    })?;
+    let t = TerminalParams::new(s);
+    t.validate().map_err(err)?;
+    Ok(t)
+}
+
+fn control_cells(c: &Control, out: &mut Vec<f64>) {
+    match c {
+        Control::Lift { cl, mu } => out.extend([*cl, *mu]),
+        Control::Direction(l) => out.extend(l),
+    }
+}
+
+fn control_names(c: &Control) -> Vec<&'static str> {
+    match c {
+        Control::Lift { .. } => vec!["cl", "mu"],
+        Control::Direction(_) => vec!["l1", "l2", "l3"],
+    }
+}
+
+fn backward_dict<'py, const N: usize, M: Model<N>>(
+    py: Python<'py>,
+    model: &M,
+    sol: &BackwardSolution<N>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let n = sol.samples.len();
+    let nc = control_names(&sol.terminal.controls[0]).len();
+    let (mut t, mut fl, mut co, mut ct, mut hp, mut he, mut h) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n * 18),
+        Vec::with_capacity(n * 2 * N),
+        Vec::with_capacity(n * 2 * nc),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    for s in &sol.samples {
+        t.push(s.t);
+        for who in Player::BOTH {
+            fl.extend(flight_row(&model.flight(who, s.state(who))));
+            co.extend(s.costate(who));
+            control_cells(&s.controls[who.index()], &mut ct);
+        }
+        hp.push(s.h_p);
+        he.push(s.h_e);
+        h.push(s.hamiltonian());
+    }
+    let ends = |s: &bw::Sample<N>| -> Vec<f64> {
+        Player::BOTH
+            .iter()
+            .flat_map(|&w| flight_row(&model.flight(w, s.state(w))))
+            .collect()
+    };
+    let inv = &sol.invariants;
+    dict(
+        py,
+        vec![
+            ("model", M::NAME.into_pyobject(py)?.into_any()),
+            ("duration", sol.duration.into_pyobject(py)?.into_any()),
+            ("stop", sol.stop.name().into_pyobject(py)?.into_any()),
+            ("stop_detail", sol.stop.to_string().into_pyobject(py)?.into_any()),
+            (
+                "entered_capture_sphere",
+                sol.entered_capture_sphere.into_pyobject(py)?.into_any(),
+            ),
+            ("t", PyArray1::from_vec(py, t).into_any()),
+            ("flights", array(py, fl, &[n, 2, 9])?),
+            ("costates", array(py, co, &[n, 2, N])?),
+            ("controls", array(py, ct, &[n, 2, nc])?),
+            ("h_p", PyArray1::from_vec(py, hp).into_any()),
+            ("h_e", PyArray1::from_vec(py, he).into_any()),
+            ("hamiltonian", PyArray1::from_vec(py, h).into_any()),
+            ("start", array(py, ends(&sol.start), &[2, 9])?),
+            ("terminal_state", array(py, ends(&sol.terminal), &[2, 9])?),
+            ("state_names", M::STATE_NAMES.to_vec().into_pyobject(py)?.into_any()),
+            (
+                "control_names",
+                control_names(&sol.terminal.controls[0]).into_pyobject(py)?.into_any(),
+            ),
+            (
+                "invariants",
+                dict(
+                    py,
+                    vec![
+                        ("hamiltonian_max_abs", inv.hamiltonian_max_abs.into_pyobject(py)?.into_any()),
+                        (
+                            "pursuer_hamiltonian_drift",
+                            inv.pursuer_hamiltonian_drift.into_pyobject(py)?.into_any(),
+                        ),
+                        (
+                            "evader_hamiltonian_drift",
+                            inv.evader_hamiltonian_drift.into_pyobject(py)?.into_any(),
+                        ),
+                    ],
+                )?
+                .into_any(),
+            ),
+            (
+                "stats",
+                dict(
+                    py,
+                    vec![
+                        ("rhs_evaluations", sol.stats.n_rhs.into_pyobject(py)?.into_any()),
+                        ("accepted_steps", sol.stats.n_accepted.into_pyobject(py)?.into_any()),
+                        ("rejected_steps", sol.stats.n_rejected.into_pyobject(py)?.into_any()),
+                    ],
+                )?
+                .into_any(),
+            ),
+        ],
+    )
+}
+
+fn run_backward<'py, const N: usize, M: Model<N>>(
+    py: Python<'py>,
+    model: M,
+    terminal: &TerminalParams,
+    params: &GameParams,
+    duration: f64,
+    options: BackwardOptions,
+) -> PyResult<Bound<'py, PyDict>> {
+    let r = params.capture_radius;
+    let problem = BackwardProblem::new(model, terminal.terminal_state(r), r, duration, options)
+        .map_err(err)?;
+    let sol = py.detach(|| bw::solve(&problem));
+    backward_dict(py, problem.model(), &sol)
+}
+
+/// `dogfight backward`: the open-loop minimax path from S1..S7 (Eqs 4-82..4-93), integrated
+/// backward for `duration` s (Ch. IV-VI).
+#[pyfunction]
+#[pyo3(signature = (terminal, duration, model="standard", clmax=0.75, through_capture_sphere=false, sample_dt=None))]
+fn backward<'py>(
+    py: Python<'py>,
+    terminal: Vec<f64>,
+    duration: f64,
+    model: &str,
+    clmax: f64,
+    through_capture_sphere: bool,
+    sample_dt: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    // The CLI's order: model, terminal, game constants, then the problem.
+    let kind = kind(model)?;
+    let terminal = terminal7(terminal)?;
+    let params = game(clmax)?;
+    let options = BackwardOptions {
+        record: sample_dt.map_or(Record::Steps, Record::Every),
+        through_capture_sphere,
+        ..BackwardOptions::default()
+    };
+    let t = terminal.terminal_state(params.capture_radius);
+    match kind {
+        ModelKind::Standard => run_backward(py, Standard::new(&params), &terminal, &params, duration, options),
+        ModelKind::ZeroG => run_backward(py, ZeroG::from_terminal(&params, &t), &terminal, &params, duration, options),
+        ModelKind::Vectogram => {
+            run_backward(py, Vectogram::from_terminal(&params, &t), &terminal, &params, duration, options)
+        }
+    }
+}
+
+fn flights_of(f: [[f64; 6]; 2]) -> [Flight; 2] {
+    f.map(|a| Flight {
+        pos: [a[0], a[1], a[2]],
+        speed: a[3],
+        gamma: a[4],
+        chi: a[5],
+    })
+}
+
+type Law<M, const N: usize> = Box<dyn Strategy<M, N>>;
+
+#[allow(clippy::too_many_arguments)]
+fn run_simulate<'py, const N: usize, M: Model<N> + 'static>(
+    py: Python<'py>,
+    model: M,
+    flights: [Flight; 2],
+    params: &GameParams,
+    opts: EngageOptions,
+    names: [&str; 2],
+    replay: Option<(TerminalParams, f64)>,
+    law: fn(&str, &str) -> Result<Law<M, N>, CoreError>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let r = params.capture_radius;
+    let problem = EngageProblem::new(model.clone(), flights, r, opts).map_err(err)?;
+    let mut laws: Vec<Law<M, N>> = Vec::with_capacity(2);
+    for (name, field) in names.iter().zip(["pursuer", "evader"]) {
+        match (*name, replay) {
+            ("open-loop", Some((t, d))) => {
+                let o = BackwardOptions {
+                    record: Record::Every(0.01),
+                    through_capture_sphere: true,
+                    ..Default::default()
+                };
+                let bp = BackwardProblem::new(model.clone(), t.terminal_state(r), r, d, o).map_err(err)?;
+                let sol = py.detach(|| bw::solve(&bp));
+                laws.push(Box::new(OpenLoop::new(model.clone(), &sol)));
+            }
+            _ => laws.push(law(name, field).map_err(err)?),
+        }
+    }
+    let mut e = laws.pop().expect("two laws");
+    let mut p = laws.pop().expect("two laws");
+    let sol = py.detach(|| engage::simulate(&problem, p.as_mut(), e.as_mut()));
+    let m = problem.model();
+    let n = sol.updates.len();
+    let nc = sol.updates.first().map_or(2, |u| control_names(&u.controls[0]).len());
+    let (mut t, mut fl, mut ct, mut rg, mut ttg, mut roots, mut fb) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n * 18),
+        Vec::with_capacity(n * 2 * nc),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n * 2),
+        Vec::with_capacity(n * 8),
+        Vec::with_capacity(n * 2),
+    );
+    for u in &sol.updates {
+        t.push(u.t);
+        for who in Player::BOTH {
+            let i = who.index();
+            fl.extend(flight_row(&m.flight(who, &u.state[i])));
+            control_cells(&u.controls[i], &mut ct);
+            let d = &u.diagnostics[i];
+            ttg.push(d.time_to_go.unwrap_or(f64::NAN));
+            let r = d.roots.map(|r| r.as_slice().to_vec()).unwrap_or_default();
+            roots.extend((0..4).map(|k| r.get(k).copied().unwrap_or(f64::NAN)));
+            fb.push(f64::from(u8::from(d.fallback)));
+        }
+        rg.push(u.range);
+    }
+    let fin: Vec<f64> = Player::BOTH
+        .iter()
+        .flat_map(|&w| flight_row(&m.flight(w, &sol.final_state[w.index()])))
+        .collect();
+    dict(
+        py,
+        vec![
+            ("outcome", sol.outcome.name().into_pyobject(py)?.into_any()),
+            ("capture_time", sol.capture_time.into_pyobject(py)?.into_any()),
+            ("min_range", sol.min_range.into_pyobject(py)?.into_any()),
+            ("min_range_time", sol.min_range_time.into_pyobject(py)?.into_any()),
+            ("end_time", sol.end_time.into_pyobject(py)?.into_any()),
+            ("started_inside", sol.started_inside.into_pyobject(py)?.to_owned().into_any()),
+            ("stop_detail", sol.stop_detail.into_pyobject(py)?.into_any()),
+            ("model", M::NAME.into_pyobject(py)?.into_any()),
+            ("pursuer", names[0].into_pyobject(py)?.into_any()),
+            ("evader", names[1].into_pyobject(py)?.into_any()),
+            ("dt", opts.dt.into_pyobject(py)?.into_any()),
+            ("t", PyArray1::from_vec(py, t).into_any()),
+            ("flights", array(py, fl, &[n, 2, 9])?),
+            ("controls", array(py, ct, &[n, 2, nc])?),
+            ("range", PyArray1::from_vec(py, rg).into_any()),
+            ("time_to_go", array(py, ttg, &[n, 2])?),
+            ("roots", array(py, roots, &[n, 2, 4])?),
+            ("fallback", array(py, fb, &[n, 2])?),
+            ("final_state", array(py, fin, &[2, 9])?),
+            (
+                "control_names",
+                sol.updates
+                    .first()
+                    .map_or(vec!["cl", "mu"], |u| control_names(&u.controls[0]))
+                    .into_pyobject(py)?
+                    .into_any(),
+            ),
+        ],
+    )
+}
+
+/// `dogfight simulate`: a forward engagement of two feedback laws (Ch. VII), controls
+/// recomputed every `dt` and held, capture located by event location.
+#[pyfunction]
+#[pyo3(signature = (flights, model, terminal, backward_duration, pursuer, evader, dt, max_time, clmax))]
+#[allow(clippy::too_many_arguments)]
+fn simulate<'py>(
+    py: Python<'py>,
+    flights: [[f64; 6]; 2],
+    model: &str,
+    terminal: Option<Vec<f64>>,
+    backward_duration: Option<f64>,
+    pursuer: &str,
+    evader: &str,
+    dt: f64,
+    max_time: f64,
+    clmax: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let params = game(clmax)?;
+    let kind = kind(model)?;
+    strategy::check_fits(pursuer, kind, "pursuer").map_err(err)?;
+    strategy::check_fits(evader, kind, "evader").map_err(err)?;
+    let opts = EngageOptions {
+        dt,
+        max_time,
+        ..EngageOptions::default()
+    };
+    opts.validate().map_err(err)?;
+    let terminal = match terminal {
+        Some(t) => Some(TerminalParams::new(t.as_slice().try_into().map_err(|_| {
+            err(CoreError::field("terminal", "needs seven numbers S1..S7"))
+        })?)),
+        None => None,
+    };
+    let flights = flights_of(flights);
+    // The terminal speeds fix the zero-g speeds and the vectogram force when known (as the
+    // CLI's simulate does).
+    let speeds = match &terminal {
+        Some(t) => {
+            let ts = t.terminal_state(params.capture_radius);
+            [ts.pursuer.speed, ts.evader.speed]
+        }
+        None => [flights[0].speed, flights[1].speed],
+    };
+    let replay = terminal.zip(backward_duration);
+    let names = [pursuer, evader];
+    match kind {
+        ModelKind::Standard => run_simulate(py, Standard::new(&params), flights, &params, opts, names, replay, strategy::standard_law),
+        ModelKind::ZeroG => run_simulate(
+            py,
+            ZeroG::new([params.pursuer, params.evader], speeds),
+            flights,
+            &params,
+            opts,
+            names,
+            replay,
+            strategy::zero_g_law,
+        ),
+        ModelKind::Vectogram => run_simulate(
+            py,
+            Vectogram::from_speeds(&params, speeds),
+            flights,
+            &params,
+            opts,
+            names,
+            replay,
+            strategy::vectogram_law,
+        ),
+    }
+}
+
+fn extremal_dict<'py>(py: Python<'py>, e: &Extremal) -> PyResult<Bound<'py, PyDict>> {
+    let lift = |u: &dogfight_core::model::Lift| -> PyResult<Bound<'py, PyAny>> {
+        Ok(dict(
+            py,
+            vec![
+                ("cl", u.cl.into_pyobject(py)?.into_any()),
+                ("mu", u.mu.into_pyobject(py)?.into_any()),
+            ],
+        )?
+        .into_any())
+    };
+    let conj = match e.conjugate {
+        Some(c) => dict(
+            py,
+            vec![
+                ("pursuer", c.pursuer.into_pyobject(py)?.into_any()),
+                ("evader", c.evader.into_pyobject(py)?.into_any()),
+            ],
+        )?
+        .into_any(),
+        None => py.None().into_bound(py),
+    };
+    let ver = match e.verification {
+        Some(v) => dict(
+            py,
+            vec![
+                ("capture_time", v.capture_time.into_pyobject(py)?.into_any()),
+                ("capture_time_error", v.capture_time_error.into_pyobject(py)?.into_any()),
+                ("hamiltonian_max_abs", v.hamiltonian_max_abs.into_pyobject(py)?.into_any()),
+                ("hamiltonian_drift", v.hamiltonian_drift.into_pyobject(py)?.into_any()),
+                ("start_mismatch", v.start_mismatch.into_pyobject(py)?.into_any()),
+                ("passed", v.passed.into_pyobject(py)?.to_owned().into_any()),
+            ],
+        )?
+        .into_any(),
+        None => py.None().into_bound(py),
+    };
+    let method = match e.method {
+        dogfight_core::solve::shoot::Method::Warm => "warm",
+        dogfight_core::solve::shoot::Method::Chord => "chord",
+        dogfight_core::solve::shoot::Method::Newton => "newton",
+        dogfight_core::solve::shoot::Method::Continuation => "continuation",
+        dogfight_core::solve::shoot::Method::Branch => "branch",
+        dogfight_core::solve::shoot::Method::Homotopy => "homotopy",
+    };
+    dict(
+        py,
+        vec![
+            ("terminal", e.terminal.to_array().to_vec().into_pyobject(py)?.into_any()),
+            ("duration", e.duration.into_pyobject(py)?.into_any()),
+            ("residual", e.residual.into_pyobject(py)?.into_any()),
+            ("iterations", e.iterations.into_pyobject(py)?.into_any()),
+            ("method", method.into_pyobject(py)?.into_any()),
+            ("folds", e.folds.into_pyobject(py)?.into_any()),
+            ("conjugate_points", conj),
+            (
+                "open_loop_saddle",
+                e.conjugate.map(|c| c.none()).into_pyobject(py)?.into_any(),
+            ),
+            ("verification", ver),
+            (
+                "controls",
+                dict(
+                    py,
+                    vec![("pursuer", lift(&e.controls[0])?), ("evader", lift(&e.controls[1])?)],
+                )?
+                .into_any(),
+            ),
+        ],
+    )
+}
+
+/// `dogfight solve`: the open-loop minimax trajectory of the standard model through a given
+/// start, by shooting on (S1..S7, T) (Ch. IV, Ch. VIII).
+#[pyfunction]
+#[pyo3(signature = (flights, clmax, all, max_time, max_iterations))]
+fn solve<'py>(
+    py: Python<'py>,
+    flights: [[f64; 6]; 2],
+    clmax: f64,
+    all: bool,
+    max_time: Option<f64>,
+    max_iterations: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let params = game(clmax)?;
+    let mut opts = ShootOptions::default();
+    if let Some(t) = max_time {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(err(format!("max_time: must be positive, got {t}")));
+        }
+        opts.max_time = std::time::Duration::from_secs_f64(t.min(3600.0));
+    }
+    if let Some(n) = max_iterations {
+        if n == 0 {
+            return Err(err("max_iterations: must be at least 1"));
+        }
+        opts.max_iterations = n;
+    }
+    let model = Standard::new(&params);
+    let flights = flights_of(flights);
+    let mut states = [[0.0; 6]; 2];
+    for who in Player::BOTH {
+        let i = who.index();
+        states[i] = model.state(who, &flights[i], who.name()).map_err(err)?;
+    }
+    let shooter = Shooter::new(model, params.capture_radius, opts).map_err(err)?;
+    let t0 = std::time::Instant::now();
+    let result = py.detach(|| {
+        if all {
+            shooter.solve_all(&states)
+        } else {
+            shooter.solve(&states).map(|e| vec![e])
+        }
+    });
+    let seconds = t0.elapsed().as_secs_f64();
+    let out = PyDict::new(py);
+    out.set_item("seconds", seconds)?;
+    out.set_item("saddle_rule", SADDLE_RULE)?;
+    match result {
+        Ok(found) => {
+            out.set_item("converged", true)?;
+            out.set_item("saddle", saddle_index(&found))?;
+            let list = PyList::empty(py);
+            for e in &found {
+                list.append(extremal_dict(py, e)?)?;
+            }
+            out.set_item("extremals", list)?;
+        }
+        Err(SolveError::Invalid(e)) => return Err(err(e)),
+        Err(e) => {
+            out.set_item("converged", false)?;
+            out.set_item("reason", e.reason())?;
+            out.set_item("message", e.to_string())?;
+        }
+    }
+    Ok(out)
+}
+
+fn summarise(kind: ModelKind, p: &GameParams, draw: Draw, duration: f64) -> BackwardSummary {
+    let (r, o) = (p.capture_radius, BackwardOptions::default());
+    match kind {
+        ModelKind::Standard => sweep::backward_summary(|_| Standard::new(p), draw, r, duration, &o),
+        ModelKind::ZeroG => sweep::backward_summary(|t| ZeroG::from_terminal(p, t), draw, r, duration, &o),
+        ModelKind::Vectogram => {
+            sweep::backward_summary(|t| Vectogram::from_terminal(p, t), draw, r, duration, &o)
+        }
+    }
+}
+
+/// Runs `f` over 0..n on `threads` workers (None: rayon's global pool) with the GIL
+/// released; results in input order.
+pub(crate) fn par_map<T: Send>(
+    py: Python<'_>,
+    n: usize,
+    threads: Option<usize>,
+    f: impl Fn(usize) -> T + Sync + Send,
+) -> PyResult<Vec<T>> {
+    let pool = match threads {
+        Some(0) => return Err(err("threads: must be at least 1")),
+        Some(k) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(k)
+                .build()
+                .map_err(err)?,
+        ),
+        None => None,
+    };
+    Ok(py.detach(|| {
+        let run = || (0..n).into_par_iter().map(&f).collect::<Vec<T>>();
+        match &pool {
+            Some(p) => p.install(run),
+            None => run(),
+        }
+    }))
+}
+
+/// `dogfight sweep backward` on given terminal parameters: one summary row per trajectory.
+#[pyfunction]
+#[pyo3(signature = (terminals, durations, model="standard", clmax=0.75, threads=None))]
+fn backward_batch<'py>(
+    py: Python<'py>,
+    terminals: PyReadonlyArray2<'py, f64>,
+    durations: PyReadonlyArray1<'py, f64>,
+    model: &str,
+    clmax: f64,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let kind = kind(model)?;
+    let params = game(clmax)?;
+    let rows = rows7(&terminals, "terminals")?;
+    let d = vec1(&durations);
+    if d.len() != rows.len() {
+        return Err(err(format!(
+            "duration: must be a number or an array of one per row ({} rows), got {} values",
+            rows.len(),
+            d.len()
+        )));
+    }
+    for (i, row) in rows.iter().enumerate() {
+        for (k, v) in row.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(err(format!(
+                    "terminals[{i}].s{}: must be a finite number, got {v}",
+                    k + 1
+                )));
+            }
+        }
+        if !(d[i].is_finite() && d[i] > 0.0) {
+            return Err(err(format!("duration[{i}]: must be positive, got {}", d[i])));
+        }
+    }
+    let r = params.capture_radius;
+    let out = par_map(py, rows.len(), threads, |i| {
+        let t = TerminalParams::new(rows[i]);
+        let draw = if t.validate().is_ok() && t.terminal_state(r).check_usable().is_ok() {
+            Draw::Usable(t)
+        } else {
+            Draw::NotUsable(t)
+        };
+        summarise(kind, &params, draw, d[i])
+    })?;
+    summaries(py, &out)
+}
+
+fn summaries<'py>(py: Python<'py>, out: &[BackwardSummary]) -> PyResult<Bound<'py, PyDict>> {
+    let n = out.len();
+    let nan = f64::NAN;
+    let mut terminal = Vec::with_capacity(7 * n);
+    let mut start = Vec::with_capacity(12 * n);
+    let (mut dur, mut hmax, mut pd, mut ed, mut ent, mut rhs) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    let stop = PyList::empty(py);
+    for s in out {
+        terminal.extend(s.terminal.map_or([nan; 7], |t| t.to_array()));
+        for who in 0..2 {
+            let v = s.start.map_or([nan; 6], |f| {
+                let a = &f[who];
+                [a.pos[0], a.pos[1], a.pos[2], a.speed, a.gamma, a.chi]
+            });
+            start.extend(v);
+        }
+        dur.push(s.duration);
+        stop.append(s.stop)?;
+        hmax.push(s.invariants.map_or(nan, |v| v.hamiltonian_max_abs));
+        pd.push(s.invariants.map_or(nan, |v| v.pursuer_hamiltonian_drift));
+        ed.push(s.invariants.map_or(nan, |v| v.evader_hamiltonian_drift));
+        ent.push(s.entered_capture_sphere.unwrap_or(nan));
+        rhs.push(s.n_rhs as i64);
+    }
+    dict(
+        py,
+        vec![
+            ("terminal", array(py, terminal, &[n, 7])?),
+            ("duration", PyArray1::from_vec(py, dur).into_any()),
+            ("stop", stop.into_any()),
+            ("start", array(py, start, &[n, 2, 6])?),
+            ("hamiltonian_max_abs", PyArray1::from_vec(py, hmax).into_any()),
+            ("pursuer_hamiltonian_drift", PyArray1::from_vec(py, pd).into_any()),
+            ("evader_hamiltonian_drift", PyArray1::from_vec(py, ed).into_any()),
+            ("entered_capture_sphere", PyArray1::from_vec(py, ent).into_any()),
+            ("rhs_evaluations", PyArray1::from_vec(py, rhs).into_any()),
+        ],
+    )
+}
+
+/// Rows 0..n of the sweep's random design with `seed` (`sweep backward --random n --seed
+/// seed`): S1..S7 uniform over the default ranges, restricted to the usable part. A row
+/// without a usable draw is NaN.
+#[pyfunction]
+#[pyo3(signature = (n, seed=1))]
+fn random_terminals<'py>(py: Python<'py>, n: u64, seed: u64) -> PyResult<Bound<'py, PyAny>> {
+    let ranges = TerminalRanges::default();
+    let r = GameParams::default().capture_radius;
+    let design = Design::Random { n, seed };
+    let rows = par_map(py, n as usize, None, |i| match design.draw(&ranges, i as u64, r) {
+        Draw::Usable(t) | Draw::NotUsable(t) => t.to_array(),
+        Draw::NoUsableDraw => [f64::NAN; 7],
+    })?;
+    array(py, rows.concat(), &[n as usize, 7])
+}
+
+/// The vectogram game of kind (Eq. 6-95) over a grid of reduced starts (rho, v_r, v_t).
+#[pyfunction]
+#[pyo3(signature = (fp, fe, radius, rho, v_r, v_t))]
+fn capture_region<'py>(
+    py: Python<'py>,
+    fp: f64,
+    fe: f64,
+    radius: f64,
+    rho: (f64, f64, usize),
+    v_r: (f64, f64, usize),
+    v_t: (f64, f64, usize),
+) -> PyResult<Bound<'py, PyDict>> {
+    let p = KindParams::from_forces(radius, fp, fe).map_err(err)?;
+    let ax = |name: &str, a: (f64, f64, usize)| Axis::new(name, a.0, a.1, a.2).map_err(err);
+    let (ra, va, ta) = (ax("rho", rho)?, ax("v_r", v_r)?, ax("v_t", v_t)?);
+    let n = ra.n * va.n * ta.n;
+    let cells = par_map(py, n, None, |k| {
+        let (i, j, l) = (k / (va.n * ta.n), (k / ta.n) % va.n, k % ta.n);
+        let s = Reduced::new(ra.at(i), va.at(j), ta.at(l));
+        let c = classify(&p, &s);
+        let margin = if p.d <= 0.0 { capture_margin(&p, &s) } else { f64::NAN };
+        let tang = c.tangency.map_or(0.0, |t| match t {
+            dogfight_core::kind::Tangency::Barrier => 1.0,
+            dogfight_core::kind::Tangency::Jump => 2.0,
+            dogfight_core::kind::Tangency::Fold => 3.0,
+            dogfight_core::kind::Tangency::Cusp => 4.0,
+        });
+        [
+            f64::from(c.class.code()),
+            f64::from(c.valid_positive),
+            c.value.unwrap_or(f64::NAN),
+            margin,
+            tang,
+        ]
+    })?;
+    let col = |k: usize| -> Vec<f64> { cells.iter().map(|c| c[k]).collect() };
+    let dims = [ra.n, va.n, ta.n];
+    dict(
+        py,
+        vec![
+            ("rho", PyArray1::from_vec(py, ra.values().collect()).into_any()),
+            ("v_r", PyArray1::from_vec(py, va.values().collect()).into_any()),
+            ("v_t", PyArray1::from_vec(py, ta.values().collect()).into_any()),
+            ("class", array(py, col(0), &dims)?),
+            ("valid_positive", array(py, col(1), &dims)?),
+            ("value", array(py, col(2), &dims)?),
+            ("capture_margin", array(py, col(3), &dims)?),
+            ("tangency", array(py, col(4), &dims)?),
+            ("d", p.d.into_pyobject(py)?.into_any()),
+        ],
+    )
+}
+
+/// The feedback laws by name: (name, models, description).
+#[pyfunction]
+fn strategies() -> Vec<(&'static str, Vec<&'static str>, &'static str)> {
+    strategy::STRATEGIES
+        .iter()
+        .map(|(n, m, d)| (*n, m.iter().map(|k| k.name()).collect(), *d))
+        .collect()
+}
