@@ -588,6 +588,38 @@ impl EnvBatch {
         ))
     }
 
+    /// `step` for one engagement with one learner (the single environment's fast path):
+    /// returns (observation, reward, terminated, truncated, ended).
+    fn step1<'py>(
+        &self,
+        py: Python<'py>,
+        a0: f64,
+        a1: f64,
+    ) -> PyResult<(Bound<'py, PyAny>, f64, bool, bool, bool)> {
+        if self.n != 1 || self.learners != 1 {
+            return Err(err("step1: for one engagement with one learner"));
+        }
+        for v in [a0, a1] {
+            if !v.is_finite() {
+                return Err(err(format!("action: must be finite numbers, got {v}")));
+            }
+        }
+        let mut b = lock(&self.inner);
+        if !b.slots[0].started {
+            return Err(err("step: call reset before step"));
+        }
+        let batch = &mut *b;
+        let (cfg, slot) = (&batch.cfg, &mut batch.slots[0]);
+        cfg.step(slot, &[[a0, a1]]);
+        if let Some(e) = slot.error.clone() {
+            return Err(err(e));
+        }
+        let obs = PyArray1::from_slice(py, &cfg.observe(slot, cfg.learners[0])).into_any();
+        let end = slot.stepper.as_ref().and_then(|st| st.end());
+        let term = matches!(end, Some(End::Captured));
+        Ok((obs, slot.reward[0], term, end.is_some() && !term, slot.ended))
+    }
+
     /// Per engagement: (value, terminal S1..S7, seed, episode, t, capture_time, min_range,
     /// outcome), outcome 0 running, 1 captured, 2 timeout, 3 left the domain, 4 integrator
     /// failure; NaN where unknown.

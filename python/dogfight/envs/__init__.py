@@ -124,9 +124,13 @@ class PursuitEvasionEnv(gym.Env):
         ``outcome``, ``capture_time`` (NaN unless captured), ``value``, ``min_range``, ``t``."""
         if not self._started:
             raise Error("step: call reset before step")
-        obs, rew, term, trunc, ended, _ = self._batch.step(check_action(action, (1, 1, 2)))
-        info = end_info(self._batch.info(), 0) if ended[0] else {}
-        return obs[0, 0], float(rew[0, 0]), bool(term[0]), bool(trunc[0]), info
+        try:
+            a0, a1 = action
+            a0, a1 = float(a0), float(a1)
+        except (TypeError, ValueError):
+            raise Error(f"action: must be two numbers (C_L / C_Lmax, bank / 90 deg), got {action!r}") from None
+        obs, rew, term, trunc, ended = self._batch.step1(a0, a1)
+        return obs, rew, term, trunc, (end_info(self._batch.info(), 0) if ended else {})
 
     def render(self) -> Optional[str]:
         """``render_mode="ansi"``: one line with the time, the range and both aircraft."""
