@@ -17,6 +17,10 @@ other one ``opp``; angles in rad, R = 5000 ft the capture radius:
  14   time since the start / max_time
 ====  ==========================================================================
 
+Bounds: speeds [0, 4], angles and the heading pair [-1, 1], velocities and range rate
+[-6, 6] (two aircraft below 3000 ft/s), positions and range within ``FAR`` = 1000 R, time
+[0, 1].
+
 The standard model has no altitude dependence and the game is invariant under translation
 and rotation about the vertical (Ch. IV), so absolute position and heading are left out.
 
@@ -43,13 +47,20 @@ from .._core import Error
 from .._results import BackwardResult
 
 OBS_SIZE = 15
+#: Bound of the position components (in R): 5,000,000 ft, beyond reach in any engagement
+#: shorter than about 800 s (two aircraft below the 3000 ft/s speed limit).
+FAR = 1000.0
 AGENTS = ("pursuer", "evader")
 OUTCOMES = ("running", "captured", "timeout", "left_domain", "integrator_failure")
 
 
 def observation_space() -> spaces.Box:
     """The observation space of one aircraft (module docs)."""
-    return spaces.Box(low=-np.inf, high=np.inf, shape=(OBS_SIZE,), dtype=np.float32)
+    high = np.array([4.0, 1.0, 4.0, 1.0, 1.0, 1.0, FAR, FAR, FAR, 6.0, 6.0, 6.0, FAR, 6.0, 1.0],
+                    dtype=np.float32)
+    low = -high
+    low[[0, 2, 12, 14]] = 0.0
+    return spaces.Box(low=low, high=high, dtype=np.float32)
 
 
 def action_space() -> spaces.Box:
