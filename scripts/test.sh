@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The project's one test command: the Rust tests, then the Python package built into a fresh
+# virtual environment and its pytest suite (which compares the Python API with the CLI binary
+# that the Rust tests built).
+#
+# Needs: a stable Rust toolchain, python3 (>= 3.9) with venv and pip; pip fetches maturin,
+# numpy, gymnasium, pettingzoo, pandas, pyarrow, matplotlib and pytest from PyPI.
+# Environment: PYTHON (default python3); DOGFIGHT_VENV (default target/python-venv, rebuilt
+# on each run).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+echo "== cargo test --workspace --release --locked"
+cargo test --workspace --release --locked
+
+echo "== the CLI binary for the comparisons"
+cargo build --release --locked -p dogfight-cli
+export DOGFIGHT_CLI="$PWD/target/release/dogfight"
+
+venv="${DOGFIGHT_VENV:-$PWD/target/python-venv}"
+echo "== fresh venv $venv: pip install ./python"
+rm -rf "$venv"
+"${PYTHON:-python3}" -m venv "$venv"
+"$venv/bin/python" -m pip install --quiet --upgrade pip
+# The package builds with the workspace's target directory, so the Rust already compiled
+# above is reused.
+CARGO_TARGET_DIR="$PWD/target" "$venv/bin/python" -m pip install --quiet "./python[test,plot]"
+
+echo "== pytest"
+cd python
+"$venv/bin/python" -m pytest -q -p no:cacheprovider tests
