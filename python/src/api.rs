@@ -4,9 +4,13 @@
 
 use dogfight_core::kind::{capture_margin, classify, Axis, KindParams, Reduced};
 use dogfight_core::model::{Control, Model, ModelKind, Standard, Vectogram, ZeroG};
-use dogfight_core::solve::backward::{self as bw, BackwardOptions, BackwardProblem, BackwardSolution, Record};
+use dogfight_core::solve::backward::{
+    self as bw, BackwardOptions, BackwardProblem, BackwardSolution, Record,
+};
 use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem};
-use dogfight_core::solve::shoot::{saddle_index, Extremal, ShootOptions, Shooter, SolveError, SADDLE_RULE};
+use dogfight_core::solve::shoot::{
+    saddle_index, Extremal, ShootOptions, Shooter, SolveError, SADDLE_RULE,
+};
 use dogfight_core::strategy::{self, open_loop::OpenLoop, Strategy};
 use dogfight_core::sweep::{self, BackwardSummary, Design, Draw, TerminalRanges};
 use dogfight_core::{Error as CoreError, Flight, GameParams, Player, TerminalParams};
@@ -105,7 +109,10 @@ fn backward_dict<'py, const N: usize, M: Model<N>>(
             ("model", M::NAME.into_pyobject(py)?.into_any()),
             ("duration", sol.duration.into_pyobject(py)?.into_any()),
             ("stop", sol.stop.name().into_pyobject(py)?.into_any()),
-            ("stop_detail", sol.stop.to_string().into_pyobject(py)?.into_any()),
+            (
+                "stop_detail",
+                sol.stop.to_string().into_pyobject(py)?.into_any(),
+            ),
             (
                 "entered_capture_sphere",
                 sol.entered_capture_sphere.into_pyobject(py)?.into_any(),
@@ -119,17 +126,25 @@ fn backward_dict<'py, const N: usize, M: Model<N>>(
             ("hamiltonian", PyArray1::from_vec(py, h).into_any()),
             ("start", array(py, ends(&sol.start), &[2, 9])?),
             ("terminal_state", array(py, ends(&sol.terminal), &[2, 9])?),
-            ("state_names", M::STATE_NAMES.to_vec().into_pyobject(py)?.into_any()),
+            (
+                "state_names",
+                M::STATE_NAMES.to_vec().into_pyobject(py)?.into_any(),
+            ),
             (
                 "control_names",
-                control_names(&sol.terminal.controls[0]).into_pyobject(py)?.into_any(),
+                control_names(&sol.terminal.controls[0])
+                    .into_pyobject(py)?
+                    .into_any(),
             ),
             (
                 "invariants",
                 dict(
                     py,
                     vec![
-                        ("hamiltonian_max_abs", inv.hamiltonian_max_abs.into_pyobject(py)?.into_any()),
+                        (
+                            "hamiltonian_max_abs",
+                            inv.hamiltonian_max_abs.into_pyobject(py)?.into_any(),
+                        ),
                         (
                             "pursuer_hamiltonian_drift",
                             inv.pursuer_hamiltonian_drift.into_pyobject(py)?.into_any(),
@@ -147,9 +162,18 @@ fn backward_dict<'py, const N: usize, M: Model<N>>(
                 dict(
                     py,
                     vec![
-                        ("rhs_evaluations", sol.stats.n_rhs.into_pyobject(py)?.into_any()),
-                        ("accepted_steps", sol.stats.n_accepted.into_pyobject(py)?.into_any()),
-                        ("rejected_steps", sol.stats.n_rejected.into_pyobject(py)?.into_any()),
+                        (
+                            "rhs_evaluations",
+                            sol.stats.n_rhs.into_pyobject(py)?.into_any(),
+                        ),
+                        (
+                            "accepted_steps",
+                            sol.stats.n_accepted.into_pyobject(py)?.into_any(),
+                        ),
+                        (
+                            "rejected_steps",
+                            sol.stats.n_rejected.into_pyobject(py)?.into_any(),
+                        ),
                     ],
                 )?
                 .into_any(),
@@ -197,11 +221,30 @@ fn backward<'py>(
     };
     let t = terminal.terminal_state(params.capture_radius);
     match kind {
-        ModelKind::Standard => run_backward(py, Standard::new(&params), &terminal, &params, duration, options),
-        ModelKind::ZeroG => run_backward(py, ZeroG::from_terminal(&params, &t), &terminal, &params, duration, options),
-        ModelKind::Vectogram => {
-            run_backward(py, Vectogram::from_terminal(&params, &t), &terminal, &params, duration, options)
-        }
+        ModelKind::Standard => run_backward(
+            py,
+            Standard::new(&params),
+            &terminal,
+            &params,
+            duration,
+            options,
+        ),
+        ModelKind::ZeroG => run_backward(
+            py,
+            ZeroG::from_terminal(&params, &t),
+            &terminal,
+            &params,
+            duration,
+            options,
+        ),
+        ModelKind::Vectogram => run_backward(
+            py,
+            Vectogram::from_terminal(&params, &t),
+            &terminal,
+            &params,
+            duration,
+            options,
+        ),
     }
 }
 
@@ -238,7 +281,8 @@ fn run_simulate<'py, const N: usize, M: Model<N> + 'static>(
                     through_capture_sphere: true,
                     ..Default::default()
                 };
-                let bp = BackwardProblem::new(model.clone(), t.terminal_state(r), r, d, o).map_err(err)?;
+                let bp = BackwardProblem::new(model.clone(), t.terminal_state(r), r, d, o)
+                    .map_err(err)?;
                 let sol = py.detach(|| bw::solve(&bp));
                 laws.push(Box::new(OpenLoop::new(model.clone(), &sol)));
             }
@@ -250,7 +294,10 @@ fn run_simulate<'py, const N: usize, M: Model<N> + 'static>(
     let sol = py.detach(|| engage::simulate(&problem, p.as_mut(), e.as_mut()));
     let m = problem.model();
     let n = sol.updates.len();
-    let nc = sol.updates.first().map_or(2, |u| control_names(&u.controls[0]).len());
+    let nc = sol
+        .updates
+        .first()
+        .map_or(2, |u| control_names(&u.controls[0]).len());
     let (mut t, mut fl, mut ct, mut rg, mut ttg, mut roots, mut fb) = (
         Vec::with_capacity(n),
         Vec::with_capacity(n * 18),
@@ -282,11 +329,20 @@ fn run_simulate<'py, const N: usize, M: Model<N> + 'static>(
         py,
         vec![
             ("outcome", sol.outcome.name().into_pyobject(py)?.into_any()),
-            ("capture_time", sol.capture_time.into_pyobject(py)?.into_any()),
+            (
+                "capture_time",
+                sol.capture_time.into_pyobject(py)?.into_any(),
+            ),
             ("min_range", sol.min_range.into_pyobject(py)?.into_any()),
-            ("min_range_time", sol.min_range_time.into_pyobject(py)?.into_any()),
+            (
+                "min_range_time",
+                sol.min_range_time.into_pyobject(py)?.into_any(),
+            ),
             ("end_time", sol.end_time.into_pyobject(py)?.into_any()),
-            ("started_inside", sol.started_inside.into_pyobject(py)?.to_owned().into_any()),
+            (
+                "started_inside",
+                sol.started_inside.into_pyobject(py)?.to_owned().into_any(),
+            ),
             ("stop_detail", sol.stop_detail.into_pyobject(py)?.into_any()),
             ("model", M::NAME.into_pyobject(py)?.into_any()),
             ("pursuer", names[0].into_pyobject(py)?.into_any()),
@@ -340,9 +396,9 @@ fn simulate<'py>(
     };
     opts.validate().map_err(err)?;
     let terminal = match terminal {
-        Some(t) => Some(TerminalParams::new(t.as_slice().try_into().map_err(|_| {
-            err(CoreError::field("terminal", "needs seven numbers S1..S7"))
-        })?)),
+        Some(t) => Some(TerminalParams::new(t.as_slice().try_into().map_err(
+            |_| err(CoreError::field("terminal", "needs seven numbers S1..S7")),
+        )?)),
         None => None,
     };
     let flights = flights_of(flights);
@@ -358,7 +414,16 @@ fn simulate<'py>(
     let replay = terminal.zip(backward_duration);
     let names = [pursuer, evader];
     match kind {
-        ModelKind::Standard => run_simulate(py, Standard::new(&params), flights, &params, opts, names, replay, strategy::standard_law),
+        ModelKind::Standard => run_simulate(
+            py,
+            Standard::new(&params),
+            flights,
+            &params,
+            opts,
+            names,
+            replay,
+            strategy::standard_law,
+        ),
         ModelKind::ZeroG => run_simulate(
             py,
             ZeroG::new([params.pursuer, params.evader], speeds),
@@ -409,10 +474,22 @@ fn extremal_dict<'py>(py: Python<'py>, e: &Extremal) -> PyResult<Bound<'py, PyDi
             py,
             vec![
                 ("capture_time", v.capture_time.into_pyobject(py)?.into_any()),
-                ("capture_time_error", v.capture_time_error.into_pyobject(py)?.into_any()),
-                ("hamiltonian_max_abs", v.hamiltonian_max_abs.into_pyobject(py)?.into_any()),
-                ("hamiltonian_drift", v.hamiltonian_drift.into_pyobject(py)?.into_any()),
-                ("start_mismatch", v.start_mismatch.into_pyobject(py)?.into_any()),
+                (
+                    "capture_time_error",
+                    v.capture_time_error.into_pyobject(py)?.into_any(),
+                ),
+                (
+                    "hamiltonian_max_abs",
+                    v.hamiltonian_max_abs.into_pyobject(py)?.into_any(),
+                ),
+                (
+                    "hamiltonian_drift",
+                    v.hamiltonian_drift.into_pyobject(py)?.into_any(),
+                ),
+                (
+                    "start_mismatch",
+                    v.start_mismatch.into_pyobject(py)?.into_any(),
+                ),
                 ("passed", v.passed.into_pyobject(py)?.to_owned().into_any()),
             ],
         )?
@@ -430,7 +507,10 @@ fn extremal_dict<'py>(py: Python<'py>, e: &Extremal) -> PyResult<Bound<'py, PyDi
     dict(
         py,
         vec![
-            ("terminal", e.terminal.to_array().to_vec().into_pyobject(py)?.into_any()),
+            (
+                "terminal",
+                e.terminal.to_array().to_vec().into_pyobject(py)?.into_any(),
+            ),
             ("duration", e.duration.into_pyobject(py)?.into_any()),
             ("residual", e.residual.into_pyobject(py)?.into_any()),
             ("iterations", e.iterations.into_pyobject(py)?.into_any()),
@@ -446,7 +526,10 @@ fn extremal_dict<'py>(py: Python<'py>, e: &Extremal) -> PyResult<Bound<'py, PyDi
                 "controls",
                 dict(
                     py,
-                    vec![("pursuer", lift(&e.controls[0])?), ("evader", lift(&e.controls[1])?)],
+                    vec![
+                        ("pursuer", lift(&e.controls[0])?),
+                        ("evader", lift(&e.controls[1])?),
+                    ],
                 )?
                 .into_any(),
             ),
@@ -524,7 +607,9 @@ fn summarise(kind: ModelKind, p: &GameParams, draw: Draw, duration: f64) -> Back
     let (r, o) = (p.capture_radius, BackwardOptions::default());
     match kind {
         ModelKind::Standard => sweep::backward_summary(|_| Standard::new(p), draw, r, duration, &o),
-        ModelKind::ZeroG => sweep::backward_summary(|t| ZeroG::from_terminal(p, t), draw, r, duration, &o),
+        ModelKind::ZeroG => {
+            sweep::backward_summary(|t| ZeroG::from_terminal(p, t), draw, r, duration, &o)
+        }
         ModelKind::Vectogram => {
             sweep::backward_summary(|t| Vectogram::from_terminal(p, t), draw, r, duration, &o)
         }
@@ -590,7 +675,10 @@ fn backward_batch<'py>(
             }
         }
         if !(d[i].is_finite() && d[i] > 0.0) {
-            return Err(err(format!("duration[{i}]: must be positive, got {}", d[i])));
+            return Err(err(format!(
+                "duration[{i}]: must be positive, got {}",
+                d[i]
+            )));
         }
     }
     let r = params.capture_radius;
@@ -644,10 +732,22 @@ fn summaries<'py>(py: Python<'py>, out: &[BackwardSummary]) -> PyResult<Bound<'p
             ("duration", PyArray1::from_vec(py, dur).into_any()),
             ("stop", stop.into_any()),
             ("start", array(py, start, &[n, 2, 6])?),
-            ("hamiltonian_max_abs", PyArray1::from_vec(py, hmax).into_any()),
-            ("pursuer_hamiltonian_drift", PyArray1::from_vec(py, pd).into_any()),
-            ("evader_hamiltonian_drift", PyArray1::from_vec(py, ed).into_any()),
-            ("entered_capture_sphere", PyArray1::from_vec(py, ent).into_any()),
+            (
+                "hamiltonian_max_abs",
+                PyArray1::from_vec(py, hmax).into_any(),
+            ),
+            (
+                "pursuer_hamiltonian_drift",
+                PyArray1::from_vec(py, pd).into_any(),
+            ),
+            (
+                "evader_hamiltonian_drift",
+                PyArray1::from_vec(py, ed).into_any(),
+            ),
+            (
+                "entered_capture_sphere",
+                PyArray1::from_vec(py, ent).into_any(),
+            ),
             ("rhs_evaluations", PyArray1::from_vec(py, rhs).into_any()),
         ],
     )
@@ -662,9 +762,11 @@ fn random_terminals<'py>(py: Python<'py>, n: u64, seed: u64) -> PyResult<Bound<'
     let ranges = TerminalRanges::default();
     let r = GameParams::default().capture_radius;
     let design = Design::Random { n, seed };
-    let rows = par_map(py, n as usize, None, |i| match design.draw(&ranges, i as u64, r) {
-        Draw::Usable(t) | Draw::NotUsable(t) => t.to_array(),
-        Draw::NoUsableDraw => [f64::NAN; 7],
+    let rows = par_map(py, n as usize, None, |i| {
+        match design.draw(&ranges, i as u64, r) {
+            Draw::Usable(t) | Draw::NotUsable(t) => t.to_array(),
+            Draw::NoUsableDraw => [f64::NAN; 7],
+        }
     })?;
     array(py, rows.concat(), &[n as usize, 7])
 }
@@ -689,7 +791,11 @@ fn capture_region<'py>(
         let (i, j, l) = (k / (va.n * ta.n), (k / ta.n) % va.n, k % ta.n);
         let s = Reduced::new(ra.at(i), va.at(j), ta.at(l));
         let c = classify(&p, &s);
-        let margin = if p.d <= 0.0 { capture_margin(&p, &s) } else { f64::NAN };
+        let margin = if p.d <= 0.0 {
+            capture_margin(&p, &s)
+        } else {
+            f64::NAN
+        };
         let tang = c.tangency.map_or(0.0, |t| match t {
             dogfight_core::kind::Tangency::Barrier => 1.0,
             dogfight_core::kind::Tangency::Jump => 2.0,
@@ -709,9 +815,18 @@ fn capture_region<'py>(
     dict(
         py,
         vec![
-            ("rho", PyArray1::from_vec(py, ra.values().collect()).into_any()),
-            ("v_r", PyArray1::from_vec(py, va.values().collect()).into_any()),
-            ("v_t", PyArray1::from_vec(py, ta.values().collect()).into_any()),
+            (
+                "rho",
+                PyArray1::from_vec(py, ra.values().collect()).into_any(),
+            ),
+            (
+                "v_r",
+                PyArray1::from_vec(py, va.values().collect()).into_any(),
+            ),
+            (
+                "v_t",
+                PyArray1::from_vec(py, ta.values().collect()).into_any(),
+            ),
             ("class", array(py, col(0), &dims)?),
             ("valid_positive", array(py, col(1), &dims)?),
             ("value", array(py, col(2), &dims)?),

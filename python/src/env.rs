@@ -152,7 +152,8 @@ impl Config {
                 match slot.replay.clone() {
                     Some(o) => Some(Box::new(o)),
                     None => {
-                        slot.error = Some("opponent: open-loop needs a start with a backward path".into());
+                        slot.error =
+                            Some("opponent: open-loop needs a start with a backward path".into());
                         return;
                     }
                 }
@@ -399,16 +400,20 @@ impl EnvBatch {
         };
         let params = game(clmax)?;
         if let Some(o) = &opponent {
-            strategy::check_fits(o, dogfight_core::model::ModelKind::Standard, "opponent").map_err(err)?;
+            strategy::check_fits(o, dogfight_core::model::ModelKind::Standard, "opponent")
+                .map_err(err)?;
         }
         let opts = EngageOptions {
             dt: control_dt,
             max_time,
             ..EngageOptions::default()
         };
-        opts.validate().map_err(|e| err(e.to_string().replacen("dt:", "control_dt:", 1)))?;
+        opts.validate()
+            .map_err(|e| err(e.to_string().replacen("dt:", "control_dt:", 1)))?;
         if !(exit_penalty.is_finite() && exit_penalty >= 0.0) {
-            return Err(err(format!("exit_penalty: must not be negative, got {exit_penalty}")));
+            return Err(err(format!(
+                "exit_penalty: must not be negative, got {exit_penalty}"
+            )));
         }
         let model = Standard::new(&params);
         let start = match start {
@@ -433,9 +438,11 @@ impl EnvBatch {
                     .map_err(err)?;
                 let path = match path {
                     Some((t, d)) => Some((
-                        TerminalParams::new(t.as_slice().try_into().map_err(|_| {
-                            err("start.terminal: needs seven numbers S1..S7")
-                        })?),
+                        TerminalParams::new(
+                            t.as_slice()
+                                .try_into()
+                                .map_err(|_| err("start.terminal: needs seven numbers S1..S7"))?,
+                        ),
                         d,
                     )),
                     None => None,
@@ -457,7 +464,12 @@ impl EnvBatch {
         let pool = match threads {
             None => None,
             Some(0) => return Err(err("threads: must be at least 1")),
-            Some(k) => Some(rayon::ThreadPoolBuilder::new().num_threads(k).build().map_err(err)?),
+            Some(k) => Some(
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(k)
+                    .build()
+                    .map_err(err)?,
+            ),
         };
         let n_learners = learners.len();
         let cfg = Config {
@@ -492,7 +504,10 @@ impl EnvBatch {
         mask: Vec<bool>,
     ) -> PyResult<Bound<'py, PyAny>> {
         if seeds.len() != self.n || mask.len() != self.n {
-            return Err(err(format!("seed: needs one entry per engagement ({})", self.n)));
+            return Err(err(format!(
+                "seed: needs one entry per engagement ({})",
+                self.n
+            )));
         }
         let mut b = lock(&self.inner);
         for (j, s) in b.slots.iter().enumerate() {
@@ -550,7 +565,9 @@ impl EnvBatch {
         let mut acts = vec![[[0.0; 2]; 2]; self.n];
         for ((j, k, c), v) in a.indexed_iter() {
             if !v.is_finite() {
-                return Err(err(format!("action: must be finite numbers, got {v} (engagement {j})")));
+                return Err(err(format!(
+                    "action: must be finite numbers, got {v} (engagement {j})"
+                )));
             }
             acts[j][k][c] = *v;
         }
@@ -572,7 +589,11 @@ impl EnvBatch {
         );
         for s in &b.slots {
             rew.extend(&s.reward[..nl]);
-            let end = if s.reset { None } else { s.stepper.as_ref().and_then(|st| st.end()) };
+            let end = if s.reset {
+                None
+            } else {
+                s.stepper.as_ref().and_then(|st| st.end())
+            };
             term.push(matches!(end, Some(End::Captured)));
             trunc.push(end.is_some() && !matches!(end, Some(End::Captured)));
             ended.push(s.ended && !s.reset);
@@ -617,7 +638,13 @@ impl EnvBatch {
         let obs = PyArray1::from_slice(py, &cfg.observe(slot, cfg.learners[0])).into_any();
         let end = slot.stepper.as_ref().and_then(|st| st.end());
         let term = matches!(end, Some(End::Captured));
-        Ok((obs, slot.reward[0], term, end.is_some() && !term, slot.ended))
+        Ok((
+            obs,
+            slot.reward[0],
+            term,
+            end.is_some() && !term,
+            slot.ended,
+        ))
     }
 
     /// Per engagement: (value, terminal S1..S7, seed, episode, t, capture_time, min_range,
@@ -654,7 +681,8 @@ impl EnvBatch {
             )?,
             s.iter().map(|x| x.seed).collect(),
             s.iter().map(|x| x.episode).collect(),
-            PyArray1::from_vec(py, s.iter().map(|x| st(x).map_or(nan, |t| t.t())).collect()).into_any(),
+            PyArray1::from_vec(py, s.iter().map(|x| st(x).map_or(nan, |t| t.t())).collect())
+                .into_any(),
             PyArray1::from_vec(
                 py,
                 s.iter()
@@ -662,8 +690,13 @@ impl EnvBatch {
                     .collect(),
             )
             .into_any(),
-            PyArray1::from_vec(py, s.iter().map(|x| st(x).map_or(nan, |t| t.min_range().0)).collect())
-                .into_any(),
+            PyArray1::from_vec(
+                py,
+                s.iter()
+                    .map(|x| st(x).map_or(nan, |t| t.min_range().0))
+                    .collect(),
+            )
+            .into_any(),
             s.iter()
                 .map(|x| match st(x).and_then(|t| t.end()) {
                     None => 0,
@@ -700,11 +733,18 @@ impl EnvBatch {
         let who = match who {
             "pursuer" => Player::Pursuer,
             "evader" => Player::Evader,
-            o => return Err(err(format!("agent: unknown agent '{o}' (expected pursuer or evader)"))),
+            o => {
+                return Err(err(format!(
+                    "agent: unknown agent '{o}' (expected pursuer or evader)"
+                )))
+            }
         };
         let mut b = lock(&self.inner);
         let batch = &mut *b;
-        let slot = batch.slots.get_mut(j).ok_or_else(|| err("env: no such engagement"))?;
+        let slot = batch
+            .slots
+            .get_mut(j)
+            .ok_or_else(|| err("env: no such engagement"))?;
         if slot.replay.is_none() {
             slot.replay = batch.cfg.replay(slot);
         }

@@ -29,7 +29,11 @@ pub(crate) fn err(e: impl std::fmt::Display) -> PyErr {
 }
 
 /// A C-contiguous f64 array of `dims` from row-major data.
-pub(crate) fn array<'py>(py: Python<'py>, data: Vec<f64>, dims: &[usize]) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn array<'py>(
+    py: Python<'py>,
+    data: Vec<f64>,
+    dims: &[usize],
+) -> PyResult<Bound<'py, PyAny>> {
     let a = PyArray1::from_vec(py, data);
     Ok(a.reshape(dims.to_vec())?.into_any())
 }
@@ -43,7 +47,10 @@ pub(crate) fn flight_row(f: &dogfight_core::Flight) -> [f64; 9] {
 }
 
 /// A list of (key, value) into a dict.
-pub(crate) fn dict<'py>(py: Python<'py>, items: Vec<(&str, Bound<'py, PyAny>)>) -> PyResult<Bound<'py, PyDict>> {
+pub(crate) fn dict<'py>(
+    py: Python<'py>,
+    items: Vec<(&str, Bound<'py, PyAny>)>,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     for (k, v) in items {
         d.set_item(k, v)?;
