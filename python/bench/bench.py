@@ -82,6 +82,22 @@ def bench_vector(start, n_envs=1024, steps=200):
     return run
 
 
+def bench_vector_cpu(opponent, n_envs=1024, steps=100):
+    """CPU time (process_time) per agent-step on one worker thread, in microseconds: a
+    figure that a loaded machine inflates far less than wall-clock time."""
+    def run():
+        envs = gym.make_vec(ID, num_envs=n_envs, vectorization_mode="vector_entry_point",
+                            opponent=opponent, control_dt=0.1, start=FIXED, max_time=60.0, threads=1)
+        envs.reset(seed=0)
+        a = np.zeros((n_envs, 2), dtype=np.float32)
+        t0 = time.process_time()
+        for _ in range(steps):
+            envs.step(a)
+        return (time.process_time() - t0) / (n_envs * steps) * 1e6
+
+    return run
+
+
 class JSBSimF16:
     """A minimal gym-style JSBSim F-16 environment: action (aileron, elevator) in [-1, 1],
     held for 0.1 s (12 steps at 120 Hz), observation of 15 properties."""
@@ -153,12 +169,14 @@ def main():
         ("single env, Value starts, steps/s", bench_single("value")),
         ("vector env 1024, fixed start, agent-steps/s", bench_vector(FIXED)),
         ("vector env 1024, Value starts, agent-steps/s", bench_vector("value")),
+        ("vector env, pseudo, CPU us per agent-step (1 thread)", bench_vector_cpu("pseudo")),
+        ("vector env, pure-pursuit, CPU us per agent-step (1 thread)", bench_vector_cpu("pure-pursuit")),
         ("JSBSim F-16 env, steps/s", bench_jsbsim()),
     ]
     for name, f in cases:
         med, rates = median_rate(f, args.repeat)
         out[name] = {"median": med, "runs": rates}
-        print(f"{name:48s} {med:12.0f}   (runs: {', '.join(f'{r:.0f}' for r in rates)})", flush=True)
+        print(f"{name:58s} {med:12.4g}   (runs: {', '.join(f'{r:.4g}' for r in rates)})", flush=True)
     out["load_after"] = os.getloadavg()
     ratio = out["backward_batch, trajectories/s"]["median"] / out["sweep backward (CLI), trajectories/s"]["median"]
     print(f"backward_batch / sweep backward = {ratio:.3f}; load {out['load_before']} -> {out['load_after']}")

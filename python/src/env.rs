@@ -38,7 +38,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 
 enum Start {
     /// Fresh Value starts per episode (`dogfight_core::episode`).
-    Value(ValueStarts),
+    Value(Box<ValueStarts>),
     /// One fixed start; `value` NaN when unknown, `terminal` and `duration` of its backward
     /// path when it came from one.
     Fixed {
@@ -47,6 +47,9 @@ enum Start {
         path: Option<(TerminalParams, f64)>,
     },
 }
+
+/// A start: both states, its Value (NaN when unknown), its terminal parameters.
+type Drawn = ([[f64; 6]; 2], f64, Option<TerminalParams>);
 
 struct Config {
     learners: Vec<Player>,
@@ -87,7 +90,7 @@ struct Batch {
 
 impl Config {
     /// The start of `slot`'s current episode.
-    fn draw(&self, slot: &Slot) -> Result<([[f64; 6]; 2], f64, Option<TerminalParams>), String> {
+    fn draw(&self, slot: &Slot) -> Result<Drawn, String> {
         match &self.start {
             Start::Value(v) => {
                 let s = v.draw(slot.seed, slot.episode).map_err(|e| e.to_string())?;
@@ -417,9 +420,9 @@ impl EnvBatch {
         }
         let model = Standard::new(&params);
         let start = match start {
-            None => Start::Value(
+            None => Start::Value(Box::new(
                 ValueStarts::new(params, TerminalRanges::default(), durations).map_err(err)?,
-            ),
+            )),
             Some(f) => {
                 let flights: [Flight; 2] = f.map(|a| Flight {
                     pos: [a[0], a[1], a[2]],
