@@ -13,9 +13,12 @@ cd "$(dirname "$0")/.."
 echo "== cargo test --workspace --release --locked"
 cargo test --workspace --release --locked
 
-echo "== the CLI binary for the comparisons"
-cargo build --release --locked -p dogfight-cli
+# The CLI binary for the Python comparisons: built by the CLI's integration tests above.
 export DOGFIGHT_CLI="$PWD/target/release/dogfight"
+if [ ! -x "$DOGFIGHT_CLI" ]; then
+  echo "$DOGFIGHT_CLI was not built by cargo test" >&2
+  exit 1
+fi
 
 venv="${DOGFIGHT_VENV:-$PWD/target/python-venv}"
 echo "== fresh venv $venv: pip install ./python"

@@ -83,24 +83,45 @@ impl<M: Model<N>, const N: usize> OdeSystem<Pair<N>> for Held<'_, M, N> {
     }
 }
 
-/// The events of an interval: index 0 capture, then the three domain margins of each player.
-struct Watch<'a, M> {
+/// The values of the events of an interval at one (t, y): index 0 capture, then the three
+/// domain margins of each player. Computed once per point for all seven events (the
+/// integrator asks each event in turn at the same point, and the domain margins go
+/// through [`Model::flight`]).
+struct Margins<'a, M, const N: usize> {
     model: &'a M,
     r2: f64,
     limits: Limits,
+    at: core::cell::Cell<Option<(f64, Pair<N>)>>,
+    values: core::cell::Cell<[f64; 7]>,
+}
+
+impl<M: Model<N>, const N: usize> Margins<'_, M, N> {
+    #[inline]
+    fn value(&self, which: usize, t: f64, y: &Pair<N>) -> f64 {
+        if self.at.get() != Some((t, *y)) {
+            let (r, _) = crate::model::relative(self.model, &y[0], &y[1]);
+            let mut v = [dot(&r, &r) / self.r2 - 1.0; 7];
+            for who in Player::BOTH {
+                let m = domain_margins(self.model, who, &y[who.index()], &self.limits);
+                v[1 + 3 * who.index()..4 + 3 * who.index()].copy_from_slice(&m);
+            }
+            self.values.set(v);
+            self.at.set(Some((t, *y)));
+        }
+        self.values.get()[which]
+    }
+}
+
+/// Event `which` of [`Margins`].
+struct Watch<'m, 'a, M, const N: usize> {
+    margins: &'m Margins<'a, M, N>,
     which: usize,
 }
 
-impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, M> {
+impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, '_, M, N> {
     #[inline]
-    fn value(&mut self, _t: f64, y: &Pair<N>) -> f64 {
-        if self.which == 0 {
-            let (r, _) = crate::model::relative(self.model, &y[0], &y[1]);
-            dot(&r, &r) / self.r2 - 1.0
-        } else {
-            let who = Player::BOTH[(self.which - 1) / 3];
-            domain_margins(self.model, who, &y[who.index()], &self.limits)[(self.which - 1) % 3]
-        }
+    fn value(&mut self, t: f64, y: &Pair<N>) -> f64 {
+        self.margins.value(self.which, t, y)
     }
 }
 
@@ -219,10 +240,15 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
         let big_r = self.problem.capture_radius();
         self.updates += 1;
         let t_next = (self.updates as f64 * opts.dt).min(opts.max_time);
-        let mut watches: [Watch<'_, M>; 7] = core::array::from_fn(|which| Watch {
+        let margins = Margins {
             model,
             r2: big_r * big_r,
             limits: opts.limits,
+            at: core::cell::Cell::new(None),
+            values: core::cell::Cell::new([0.0; 7]),
+        };
+        let mut watches: [Watch<'_, '_, M, N>; 7] = core::array::from_fn(|which| Watch {
+            margins: &margins,
             which,
         });
         let mut events: [&mut dyn EventFn<Pair<N>>; 7] = {
