@@ -208,3 +208,25 @@ def test_bad_actions_and_seeds_raise_naming_them():
         venv.step(np.zeros((3, 2)))
     with pytest.raises(dogfight.Error, match="^action: must be finite numbers, got inf"):
         venv.step(np.array([[0.0, np.inf], [0.0, 0.0]]))
+
+
+def test_vector_env_results_do_not_depend_on_the_thread_count():
+    n = 40  # above the size from which a call runs in parallel
+    acts = np.random.default_rng(1).uniform(-1, 1, size=(60, n, 2)).astype(np.float32)
+    runs = []
+    for threads in (1, 2):
+        venv = dogfight.envs.PursuitEvasionVectorEnv(num_envs=n, max_time=3.0, threads=threads)
+        obs, _ = venv.reset(seed=123)
+        trace = [obs.copy()]
+        for a in acts:
+            o, r, te, tr, _ = venv.step(a)
+            trace.append(np.concatenate([o.ravel(), r, te, tr]))
+        runs.append(trace)
+    for a, b in zip(*runs):
+        assert a.tobytes() == b.tobytes()
+    # and engagement 39 is a single env seeded 123 + 39
+    env = gym.make(ID, max_time=3.0)
+    obs, _ = env.reset(seed=123 + 39)
+    assert obs.tobytes() == runs[0][0][39].tobytes()
+    o, *_ = env.step(acts[0, 39])
+    assert o.astype(np.float64).tobytes() == runs[0][1][: n * 15].reshape(n, 15)[39].tobytes()
