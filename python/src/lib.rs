@@ -13,6 +13,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 mod api;
+mod batch;
 mod env;
 
 create_exception!(
@@ -83,6 +84,7 @@ pub(crate) fn vec1(a: &PyReadonlyArray1<'_, f64>) -> Vec<f64> {
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("Error", m.py().get_type::<Error>())?;
     api::register(m)?;
+    batch::register(m)?;
     env::register(m)?;
     Ok(())
 }
