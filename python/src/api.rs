@@ -3,6 +3,7 @@
 //! defaults, same validation order), so that its numbers equal the CLI's bit for bit.
 
 use dogfight_core::model::{Control, Model, ModelKind, Standard, Vectogram, ZeroG};
+use dogfight_core::registry;
 use dogfight_core::solve::backward::{
     self as bw, BackwardOptions, BackwardProblem, BackwardSolution, Record,
 };
@@ -10,7 +11,7 @@ use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem};
 use dogfight_core::solve::shoot::{
     saddle_index, Extremal, ShootOptions, Shooter, SolveError, SADDLE_RULE,
 };
-use dogfight_core::strategy::{self, open_loop::OpenLoop, Strategy};
+use dogfight_core::strategy::{open_loop::OpenLoop, Strategy};
 use dogfight_core::{Error as CoreError, Flight, GameParams, Player, TerminalParams};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -381,8 +382,8 @@ fn simulate<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let params = game(clmax)?;
     let kind = kind(model)?;
-    strategy::check_fits(pursuer, kind, "pursuer").map_err(err)?;
-    strategy::check_fits(evader, kind, "evader").map_err(err)?;
+    registry::check_fits(pursuer, kind, "pursuer").map_err(err)?;
+    registry::check_fits(evader, kind, "evader").map_err(err)?;
     let opts = EngageOptions {
         dt,
         max_time,
@@ -416,7 +417,7 @@ fn simulate<'py>(
             opts,
             names,
             replay,
-            strategy::standard_law,
+            registry::standard_law,
         ),
         ModelKind::ZeroG => run_simulate(
             py,
@@ -426,7 +427,7 @@ fn simulate<'py>(
             opts,
             names,
             replay,
-            strategy::zero_g_law,
+            registry::zero_g_law,
         ),
         ModelKind::Vectogram => run_simulate(
             py,
@@ -436,7 +437,7 @@ fn simulate<'py>(
             opts,
             names,
             replay,
-            strategy::vectogram_law,
+            registry::vectogram_law,
         ),
     }
 }
@@ -600,8 +601,14 @@ fn solve<'py>(
 /// The feedback laws by name: (name, models, description).
 #[pyfunction]
 fn strategies() -> Vec<(&'static str, Vec<&'static str>, &'static str)> {
-    strategy::STRATEGIES
+    registry::STRATEGIES
         .iter()
-        .map(|(n, m, d)| (*n, m.iter().map(|k| k.name()).collect(), *d))
+        .map(|e| {
+            (
+                e.name,
+                e.models.iter().map(|k| k.name()).collect(),
+                e.description,
+            )
+        })
         .collect()
 }

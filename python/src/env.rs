@@ -10,11 +10,12 @@ use std::sync::Mutex;
 
 use dogfight_core::episode::ValueStarts;
 use dogfight_core::model::{Control, Lift, Model, Standard};
+use dogfight_core::registry;
 use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
 use dogfight_core::solve::engage::{EngageOptions, EngageProblem, EngageSolution, Update};
 use dogfight_core::solve::shoot::{ShootOptions, Shooter};
 use dogfight_core::solve::stepper::{End, Stepper};
-use dogfight_core::strategy::{self, open_loop::OpenLoop, Diagnostics, Strategy};
+use dogfight_core::strategy::{open_loop::OpenLoop, Diagnostics, Strategy};
 use dogfight_core::sweep::TerminalRanges;
 use dogfight_core::{Flight, GameParams, Player, TerminalParams};
 use dogfight_io::acmi::{write_acmi, AcmiOptions, Track};
@@ -161,7 +162,7 @@ impl Config {
                     }
                 }
             }
-            Some(name) => Some(strategy::standard_law(name, "opponent").expect("checked")),
+            Some(name) => Some(registry::standard_law(name, "opponent").expect("checked")),
         };
         slot.reward = [0.0; 2];
         slot.ended = slot.stepper.as_ref().is_some_and(|s| s.end().is_some());
@@ -403,7 +404,7 @@ impl EnvBatch {
         };
         let params = game(clmax)?;
         if let Some(o) = &opponent {
-            strategy::check_fits(o, dogfight_core::model::ModelKind::Standard, "opponent")
+            registry::check_fits(o, dogfight_core::model::ModelKind::Standard, "opponent")
                 .map_err(err)?;
         }
         let opts = EngageOptions {

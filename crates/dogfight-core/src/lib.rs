@@ -17,9 +17,11 @@ pub mod model;
 pub mod ode;
 pub mod params;
 pub mod quartic;
+pub mod registry;
 pub mod rng;
 pub mod solve;
 pub mod strategy;
+pub mod study;
 pub mod sweep;
 
 pub use error::Error;

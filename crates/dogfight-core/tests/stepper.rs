@@ -4,11 +4,12 @@
 use dogfight_core::episode::ValueStarts;
 use dogfight_core::game::THESIS_RUNS;
 use dogfight_core::model::{Lift, Model, Standard};
+use dogfight_core::registry::standard_law;
 use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Stop};
 use dogfight_core::solve::engage::{simulate, EngageOptions, EngageProblem, Outcome};
 use dogfight_core::solve::shoot::{ShootOptions, Shooter};
 use dogfight_core::solve::stepper::{End, Stepper};
-use dogfight_core::strategy::{standard_law, Strategy};
+use dogfight_core::strategy::Strategy;
 use dogfight_core::sweep::{self, Design, Draw, TerminalRanges};
 use dogfight_core::{GameParams, Player, TerminalParams};
 

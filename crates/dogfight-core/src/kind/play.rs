@@ -10,9 +10,11 @@
 //! engagement as escaped by the very root criterion under test; this does not.)
 
 use super::{reduce, KindParams, Reduced};
-use crate::geom::{dot, unit_or};
+use crate::geom::{dot, norm, scale, sub, unit_or};
 use crate::model::{Direction, Vectogram};
 use crate::quartic::real_roots;
+use crate::rng;
+use crate::strategy::escape::EscapeLaw;
 use crate::strategy::{pure_pursuit::PurePursuitForce, vectogram::VectogramLaw};
 use crate::strategy::{Decision, Observation, Strategy};
 use crate::Player;
@@ -56,7 +58,7 @@ pub fn play(
     let (r0, _) = rel(&y);
     let mut res = PlayResult {
         capture_time: None,
-        min_range: dot(&r0, &r0).sqrt(),
+        min_range: norm(&r0),
         min_range_time: 0.0,
         updates: 0,
     };
@@ -85,15 +87,11 @@ pub fn play(
                 if i == 0 { &mut *pursuer } else { &mut *evader };
             let u = unit_or(&law.decide(&obs).control.0, &los(&y, who));
             let f = model.force[i];
-            acc[i] = [f * u[0], f * u[1], f * u[2]];
+            acc[i] = scale(f, &u);
         }
         res.updates += 1;
         let (r, v) = rel(&y);
-        let a = [
-            acc[1][0] - acc[0][0],
-            acc[1][1] - acc[0][1],
-            acc[1][2] - acc[0][2],
-        ];
+        let a = sub(&acc[1], &acc[0]);
         // |r + v s + a s^2/2|^2 - R^2, ascending in s.
         let (rr, rv, vv, ra, va, aa) = (
             dot(&r, &r),
@@ -126,7 +124,7 @@ pub fn play(
                 r[1] + v[1] * s + 0.5 * a[1] * s * s,
                 r[2] + v[2] * s + 0.5 * a[2] * s * s,
             ];
-            let d = dot(&p, &p).sqrt();
+            let d = norm(&p);
             if d < res.min_range {
                 res.min_range = d;
                 res.min_range_time = t + s;
@@ -149,10 +147,12 @@ pub fn play(
     res
 }
 
+/// r = r_E - r_P and v = v_E - v_P of the states `[x_P, x_E]`.
 fn rel(y: &[[f64; 6]; 2]) -> ([f64; 3], [f64; 3]) {
+    let part = |x: &[f64; 6], k: usize| [x[k], x[k + 1], x[k + 2]];
     (
-        [y[1][0] - y[0][0], y[1][1] - y[0][1], y[1][2] - y[0][2]],
-        [y[1][3] - y[0][3], y[1][4] - y[0][4], y[1][5] - y[0][5]],
+        sub(&part(&y[1], 0), &part(&y[0], 0)),
+        sub(&part(&y[1], 3), &part(&y[0], 3)),
     )
 }
 
@@ -174,18 +174,15 @@ impl Strategy<Vectogram, 6> for Fixed {
     }
 }
 
-/// A pseudo-random direction at every update (splitmix64, seeded: deterministic).
-#[derive(Debug, Clone, Copy)]
-pub struct Jitter(pub u64);
+/// A pseudo-random direction at every update, uniform on the sphere: the ChaCha8 stream
+/// `index` of `seed` ([`crate::rng`]), so a play is deterministic.
+#[derive(Debug, Clone)]
+pub struct Jitter(rng::Rng);
 
 impl Jitter {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
+    /// The adversary drawing from stream `index` of `seed`.
+    pub fn new(seed: u64, index: u64) -> Self {
+        Jitter(rng::stream(seed, index))
     }
 }
 
@@ -194,16 +191,13 @@ impl Strategy<Vectogram, 6> for Jitter {
         "random"
     }
     fn decide(&mut self, _obs: &Observation<'_, Vectogram, 6>) -> Decision<Direction> {
-        let z = 2.0 * self.next() - 1.0;
-        let phi = core::f64::consts::TAU * self.next();
-        let s = (1.0 - z * z).sqrt();
-        Decision::plain(Direction([s * phi.cos(), s * phi.sin(), z]))
+        Decision::plain(Direction(rng::unit_vector(&mut self.0)))
     }
 }
 
 /// The strategies played against each other: the project's vectogram-model laws
 /// (`vectogram`, `pure-pursuit`; `open-loop` replays one backward path and is not a law from
-/// an arbitrary start), the documented [`super::EscapeLaw`], and two adversaries outside the
+/// an arbitrary start), the documented [`EscapeLaw`], and two adversaries outside the
 /// list: a fixed direction (the initial line of sight, or against it for the pursuer) and
 /// a seeded random direction at every update.
 pub fn roster(who: Player, start: &[[f64; 6]; 2]) -> Vec<Box<dyn Strategy<Vectogram, 6>>> {
@@ -217,9 +211,9 @@ pub fn roster(who: Player, start: &[[f64; 6]; 2]) -> Vec<Box<dyn Strategy<Vectog
     vec![
         Box::new(VectogramLaw),
         Box::new(PurePursuitForce),
-        Box::new(super::EscapeLaw),
+        Box::new(EscapeLaw),
         Box::new(Fixed(fixed)),
-        Box::new(Jitter(0x1971 + who.index() as u64)),
+        Box::new(Jitter::new(0x1971, who.index() as u64)),
     ]
 }
 
@@ -318,7 +312,7 @@ impl Check {
 }
 
 /// Plays from `start`: inside the capture region (a valid root), the pursuer's vectogram law
-/// against every evader of [`roster`]; outside, the evader's [`super::EscapeLaw`] against
+/// against every evader of [`roster`]; outside, the evader's [`EscapeLaw`] against
 /// every pursuer of [`roster`]. Horizon: three times the Value plus 1 s, or (escape) twice
 /// sqrt(2R/|D|) (beyond which R + D tau^2/2 < 0: the evader's surplus exceeds R) plus twice
 /// the time the drift takes to cover the range, at least 30 s.
@@ -375,7 +369,7 @@ pub fn check(
                 capture_radius,
                 full,
                 pu.as_mut(),
-                &mut super::EscapeLaw,
+                &mut EscapeLaw,
                 opts,
             );
             plays.push((name, res));
