@@ -9,6 +9,7 @@
 //! Units inside: feet, seconds, radians.
 
 pub mod ad;
+pub mod episode;
 pub mod error;
 pub mod game;
 pub mod geom;

@@ -6,5 +6,6 @@ pub mod engage;
 pub mod limits;
 pub mod segments;
 pub mod shoot;
+pub mod stepper;
 
 pub use limits::Limits;
