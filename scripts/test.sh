@@ -30,5 +30,8 @@ rm -rf "$venv"
 CARGO_TARGET_DIR="$PWD/target" "$venv/bin/python" -m pip install --quiet "./python[test,plot]"
 
 echo "== pytest"
-cd python
-"$venv/bin/python" -m pytest -q -p no:cacheprovider tests
+# Run from outside the source tree, so that `import dogfight` finds the installed package
+# (with its compiled extension), not python/dogfight/ (the sources alone).
+root="$PWD"
+cd "$venv"
+"$venv/bin/python" -m pytest -q -p no:cacheprovider --rootdir "$root/python" "$root/python/tests"

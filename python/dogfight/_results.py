@@ -173,7 +173,14 @@ class SimulateResult(_Table):
             "pursuer": self.laws[0],
             "evader": self.laws[1],
             "dt": self.dt,
+            "fallbacks": {who: self.fallbacks(k) for k, who in enumerate(("pursuer", "evader"))},
         }
+
+    def fallbacks(self, player: int) -> Dict[str, Any]:
+        """How often player 0 (pursuer) or 1 (evader) used its law's fallback: the number of
+        updates and the time of the first (None when none), as the CLI's JSON has it."""
+        hits = np.flatnonzero(self.fallback[:, player])
+        return {"updates": int(hits.size), "first": float(self.t[hits[0]]) if hits.size else None}
 
     def columns(self) -> Dict[str, np.ndarray]:
         """The columns of ``dogfight simulate --csv`` (empty cells are NaN)."""
