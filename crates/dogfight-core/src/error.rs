@@ -2,7 +2,7 @@
 //! command line can print it as one line.
 
 use crate::ode::OdeError;
-use crate::Player;
+use crate::player::Player;
 
 /// Why a problem could not be set up or solved.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

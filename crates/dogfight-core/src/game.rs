@@ -5,55 +5,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::ad::Real;
 use crate::error::{finite, positive, Error};
+use crate::flight::Flight;
 use crate::geom::{dot, rotate_z, sub};
-use crate::model::Flight;
-
-/// The two players. The pursuer minimises the payoff (time to capture), the evader maximises.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Player {
-    /// P, who minimises H.
-    Pursuer,
-    /// E, who maximises H.
-    Evader,
-}
-
-impl Player {
-    /// Both players, pursuer first.
-    pub const BOTH: [Player; 2] = [Player::Pursuer, Player::Evader];
-
-    /// 0 for the pursuer, 1 for the evader.
-    #[inline]
-    pub fn index(self) -> usize {
-        match self {
-            Player::Pursuer => 0,
-            Player::Evader => 1,
-        }
-    }
-
-    /// +1 for the pursuer (who minimises H), -1 for the evader (who maximises it).
-    #[inline]
-    pub fn sign(self) -> f64 {
-        match self {
-            Player::Pursuer => 1.0,
-            Player::Evader => -1.0,
-        }
-    }
-
-    /// "pursuer" or "evader".
-    pub fn name(self) -> &'static str {
-        match self {
-            Player::Pursuer => "pursuer",
-            Player::Evader => "evader",
-        }
-    }
-}
-
-impl core::fmt::Display for Player {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str(self.name())
-    }
-}
+use crate::pair::Pair;
+// The players live in their own module (crate::player), re-exported here and at the crate
+// root.
+pub use crate::player::Player;
 
 /// The seven terminal parameters of Fig. 2 (Eqs 4-82..4-93). The frame has its origin at the
 /// pursuer's terminal position, z up, and the x axis turned so that the pursuer's terminal
@@ -123,6 +80,20 @@ impl TerminalParams {
 
     /// The terminal state on the capture sphere of radius `r` (Eqs 4-82..4-93), with
     /// std's sin and cos of S3, S4 ([`terminal_position`]).
+    ///
+    /// ```
+    /// use dogfight_core::game::{TerminalParams, THESIS_RUNS};
+    ///
+    /// let s = TerminalParams::new(THESIS_RUNS[2]);
+    /// let t = s.terminal_state(5000.0);
+    /// // On the sphere |r_E - r_P| = R (Eq. 2-13), the pursuer at the origin heading 0.
+    /// assert!((t.range() - 5000.0).abs() < 1e-9);
+    /// assert_eq!((t.pursuer.pos, t.pursuer.chi), ([0.0; 3], 0.0));
+    /// assert_eq!((t.evader.speed, t.evader.chi), (s.s5, s.s7));
+    /// // Eq. 4-97's margin is -dr/dt at t_f: positive on the usable part.
+    /// assert!((s.closing_speed() + t.range_rate()).abs() < 1e-9);
+    /// assert!(t.check_usable().is_ok());
+    /// ```
     pub fn terminal_state(&self, r: f64) -> TerminalState {
         TerminalState {
             pursuer: Flight {
@@ -186,7 +157,27 @@ pub struct TerminalState {
     pub evader: Flight,
 }
 
+impl From<Pair<Flight>> for TerminalState {
+    fn from(p: Pair<Flight>) -> Self {
+        TerminalState {
+            pursuer: p.pursuer,
+            evader: p.evader,
+        }
+    }
+}
+
+impl From<TerminalState> for Pair<Flight> {
+    fn from(t: TerminalState) -> Self {
+        Pair::new(t.pursuer, t.evader)
+    }
+}
+
 impl TerminalState {
+    /// Both flight conditions, named.
+    pub fn flights(&self) -> Pair<Flight> {
+        (*self).into()
+    }
+
     /// The flight condition of `who`.
     pub fn flight(&self, who: Player) -> &Flight {
         match who {

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{non_negative, positive, Error};
-use crate::Player;
+use crate::player::Player;
 
 /// Standard gravity in ft/s^2. The thesis does not print g; this is the value we use.
 pub const G_DEFAULT: f64 = 32.174;
@@ -51,6 +51,14 @@ impl Aircraft {
     /// The aircraft's maximum specific lift force at speed `v`, F = k_D V^2 C_Lmax, ft/s^2
     /// (Eqs 6-99, 7-6): the maneuvering force the vectogram model and the vectogram-based
     /// laws attribute to it.
+    ///
+    /// ```
+    /// use dogfight_core::Aircraft;
+    /// // Appendix C's aircraft at Run 1's terminal speeds: 0.0002 * V^2 * 0.75.
+    /// let a = Aircraft::default();
+    /// assert!((a.max_lift_force(1200.0) - 216.0).abs() < 1e-12);
+    /// assert!((a.max_lift_force(1100.0) - 181.5).abs() < 1e-12);
+    /// ```
     #[inline]
     pub fn max_lift_force(&self, v: f64) -> f64 {
         self.k_d * v * v * self.cl_max

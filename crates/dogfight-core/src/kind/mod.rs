@@ -111,6 +111,16 @@ pub struct Reduced {
 
 /// The invariants of the relative state r = r_E - r_P, v = v_E - v_P (Eqs 6-73, 6-74). At
 /// r = 0 the radial direction is undefined: v_r = 0 and v_t = |v| are returned.
+///
+/// ```
+/// use dogfight_core::kind::reduce;
+/// // 3-4-5 triangles: r along x, v with -300 ft/s along r and 400 ft/s across it.
+/// let s = reduce([6000.0, 0.0, 0.0], [-300.0, 400.0, 0.0]);
+/// assert_eq!((s.rho, s.v_r), (6000.0, -300.0));
+/// assert!((s.v_t - 400.0).abs() < 1e-12);
+/// // r.v = rho v_r and v.v = v_r^2 + v_t^2 are what the quartic (6-95) sees:
+/// assert!((s.v_r.powi(2) + s.v_t.powi(2) - 500.0f64.powi(2)).abs() < 1e-8);
+/// ```
 pub fn reduce(r: [f64; 3], v: [f64; 3]) -> Reduced {
     let rr = dot(&r, &r);
     let rho = rr.sqrt();

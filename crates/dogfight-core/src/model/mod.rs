@@ -19,58 +19,11 @@ pub use vectogram::Vectogram;
 pub use zero_g::ZeroG;
 
 use crate::ad::Real;
-use crate::geom::{dot, flight_frame, sub, velocity};
-use crate::Player;
-
-/// Position and velocity of one aircraft in the flat-earth inertial frame (ft, ft/s).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Kinematics {
-    /// x, y, z in ft (z up).
-    pub pos: [f64; 3],
-    /// Velocity components in ft/s.
-    pub vel: [f64; 3],
-}
-
-/// An aircraft's flight condition in the thesis's variables (Fig. 1): position, speed V,
-/// flight-path angle gamma and heading chi. This is the model-independent way to give a state.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Flight {
-    /// x, y, z in ft.
-    pub pos: [f64; 3],
-    /// Speed V in ft/s.
-    pub speed: f64,
-    /// Flight-path angle gamma in rad (positive climbing).
-    pub gamma: f64,
-    /// Heading chi in rad, from the x axis towards the y axis.
-    pub chi: f64,
-}
-
-impl Flight {
-    /// The velocity vector V (cos g cos c, cos g sin c, sin g) (Eqs 3-1..3-3).
-    pub fn velocity(&self) -> [f64; 3] {
-        velocity(self.speed, self.gamma, self.chi)
-    }
-
-    /// Position and velocity.
-    pub fn kinematics(&self) -> Kinematics {
-        Kinematics {
-            pos: self.pos,
-            vel: self.velocity(),
-        }
-    }
-
-    /// The flight condition of a position and velocity. At zero speed gamma and chi are 0.
-    pub fn from_kinematics(k: &Kinematics) -> Flight {
-        let [vx, vy, vz] = k.vel;
-        let horizontal = vx.hypot(vy);
-        Flight {
-            pos: k.pos,
-            speed: horizontal.hypot(vz),
-            gamma: vz.atan2(horizontal),
-            chi: vy.atan2(vx),
-        }
-    }
-}
+// Flight conditions live in crate::flight (below the game and the models), re-exported
+// here.
+pub use crate::flight::{Flight, Kinematics};
+use crate::geom::{dot, flight_frame, sub};
+use crate::player::Player;
 
 /// A player's control, in a form common to all models (for output and strategies).
 #[derive(Debug, Clone, Copy, PartialEq)]

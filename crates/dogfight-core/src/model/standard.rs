@@ -16,7 +16,7 @@ use super::{check_flight, lift_from_direction_of, Flight, Kinematics, Lift, Mode
 use crate::ad::Real;
 use crate::geom::velocity;
 use crate::params::{Aircraft, GameParams};
-use crate::Player;
+use crate::player::Player;
 
 /// The standard model with both aircraft's constants and g.
 #[derive(Debug, Clone, PartialEq)]

@@ -3,7 +3,7 @@
 //! constant specific magnitude F.
 
 use super::{Direction, Flight, Kinematics, Model};
-use crate::Player;
+use crate::player::Player;
 
 /// The vectogram model: the force magnitudes F_P and F_E in ft/s^2.
 #[derive(Debug, Clone, PartialEq)]

@@ -6,7 +6,7 @@
 use super::{check_flight, lift_from_direction, Flight, Kinematics, Lift, Model};
 use crate::geom::velocity;
 use crate::params::Aircraft;
-use crate::Player;
+use crate::player::Player;
 
 /// The zero-g fixed-velocity model: both aircraft's constants and their fixed speeds.
 #[derive(Debug, Clone, PartialEq)]

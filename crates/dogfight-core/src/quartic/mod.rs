@@ -227,6 +227,19 @@ pub fn eval_scale(c: &Quartic, x: f64) -> f64 {
 /// The real roots of c0 + c1 x + c2 x^2 + c3 x^3 + c4 x^4, ascending, with multiplicity (see
 /// the module docs for the multiplicity and degree rules). No roots for the zero polynomial or
 /// non-finite coefficients; use [`try_real_roots`] to tell those apart.
+///
+/// ```
+/// use dogfight_core::quartic::real_roots;
+/// // (x - 1)(x - 2)(x - 3)(x - 4) = 24 - 50 x + 35 x^2 - 10 x^3 + x^4
+/// let r = real_roots([24.0, -50.0, 35.0, -10.0, 1.0]);
+/// assert_eq!(r.len(), 4);
+/// for (got, want) in r.as_slice().iter().zip([1.0, 2.0, 3.0, 4.0]) {
+///     assert!((got - want).abs() < 1e-14, "{got}");
+/// }
+/// // (x - 2)^2 (x^2 + 1): the double root is counted twice, the complex pair not at all.
+/// let r = real_roots([4.0, -4.0, 5.0, -4.0, 1.0]);
+/// assert_eq!(r.as_slice(), [2.0, 2.0]);
+/// ```
 #[inline]
 pub fn real_roots(c: Quartic) -> Roots {
     try_real_roots(c).unwrap_or(Roots::EMPTY)

@@ -103,6 +103,18 @@ impl TimeToGo {
 /// `value` `None` and `error` `Some(PolyError::NonFinite)`; the zero polynomial gives
 /// `error` `Some(PolyError::Zero)`. No input panics. The capture radius is used as given
 /// (a negative R has no physical meaning).
+///
+/// ```
+/// use dogfight_core::quartic::time_to_go;
+/// // Equal forces (D = 0): the drift r + v tau is straight. Head on from 13 000 ft,
+/// // closing at 800 ft/s: |r + v tau| = R at tau = (13 000 - 5 000) / 800 = 10 s.
+/// let t = time_to_go([13_000.0, 0.0, 0.0], [-800.0, 0.0, 0.0], 5000.0, 0.0);
+/// assert!((t.value.unwrap() - 10.0).abs() < 1e-12);
+/// // Passing at 3 000 ft abeam: |r + v tau|^2 = R^2 where (x0 - 800 tau)^2 = 5000^2 - 3000^2.
+/// let t = time_to_go([13_000.0, 3000.0, 0.0], [-800.0, 0.0, 0.0], 5000.0, 0.0);
+/// assert!((t.value.unwrap() - (13_000.0 - 4000.0) / 800.0).abs() < 1e-12);
+/// assert_eq!(t.valid_positive, 2); // entry and exit of the sphere
+/// ```
 pub fn time_to_go(r: [f64; 3], v: [f64; 3], capture_radius: f64, d: f64) -> TimeToGo {
     let c = vectogram_quartic(r, v, capture_radius, d);
     let roots = match try_real_roots(c) {

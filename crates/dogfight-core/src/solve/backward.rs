@@ -18,9 +18,11 @@ use crate::error::{positive, Error};
 use crate::game::TerminalState;
 use crate::model::{Control, Model};
 use crate::ode::{self, OdeError, OdeSystem, StepView};
+use crate::pair::Pair;
 pub use crate::solve::limits::Limits;
 use crate::solve::limits::{capture_margin, domain_margins, LIMIT_FIELDS};
 use crate::solve::segments::{self, AtCap, Branched, End, Watches};
+use crate::solve::Solved;
 use crate::Player;
 
 /// `[x_P, lambda_P, x_E, lambda_E]`.
@@ -154,6 +156,29 @@ impl<const N: usize> Sample<N> {
     pub fn costate(&self, who: Player) -> &[f64; N] {
         &self.y[2 * who.index() + 1]
     }
+
+    /// Both players' states `[x_P, x_E]`, named.
+    pub fn states(&self) -> Pair<[f64; N]> {
+        Pair::new(self.y[0], self.y[2])
+    }
+
+    /// Both players' costates `[lambda_P, lambda_E]`, named.
+    pub fn costates(&self) -> Pair<[f64; N]> {
+        Pair::new(self.y[1], self.y[3])
+    }
+
+    /// The optimal control of `who`.
+    pub fn control(&self, who: Player) -> Control {
+        self.controls[who.index()]
+    }
+}
+
+impl<const N: usize> BackwardSolution<N> {
+    /// Both players' states at the start of the path (t_f - duration): the start of the
+    /// game, from which a forward engagement flies.
+    pub fn start_states(&self) -> Pair<[f64; N]> {
+        self.start.states()
+    }
 }
 
 /// How well the path keeps the invariants of the necessary conditions.
@@ -280,6 +305,11 @@ impl<M: Model<N>, const N: usize> BackwardProblem<M, N> {
     /// The capture radius R.
     pub fn capture_radius(&self) -> f64 {
         self.capture_radius
+    }
+
+    /// Integrates backward ([`solve`]) and keeps the problem with its solution.
+    pub fn solve(&self) -> Solved<Self, BackwardSolution<N>> {
+        Solved::new(self.clone(), solve(self))
     }
 }
 

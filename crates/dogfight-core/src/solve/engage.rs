@@ -26,8 +26,10 @@ use crate::error::{positive, Error};
 use crate::geom::dot;
 use crate::model::{Control, Flight, Model};
 use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
+use crate::pair::Pair as Named;
 use crate::quartic::time_to_go;
 use crate::solve::limits::{capture_margin, domain_margins, Limits};
+use crate::solve::Solved;
 use crate::strategy::{Diagnostics, Observation, Strategy};
 use crate::Player;
 
@@ -142,7 +144,19 @@ pub struct Fallbacks {
     pub first: Option<f64>,
 }
 
+impl<const N: usize> Update<N> {
+    /// `[x_P, x_E]`, named.
+    pub fn states(&self) -> Named<[f64; N]> {
+        self.state.into()
+    }
+}
+
 impl<const N: usize> EngageSolution<N> {
+    /// `[x_P, x_E]` at `end_time`, named.
+    pub fn final_states(&self) -> Named<[f64; N]> {
+        self.final_state.into()
+    }
+
     /// Appends an update, counting the laws' fallbacks.
     fn record(&mut self, u: Update<N>) {
         for (f, d) in self.fallbacks.iter_mut().zip(&u.diagnostics) {
@@ -236,6 +250,20 @@ impl<M: Model<N>, const N: usize> EngageProblem<M, N> {
     /// R.
     pub fn capture_radius(&self) -> f64 {
         self.capture_radius
+    }
+
+    /// `[x_P, x_E]` at t = 0, named.
+    pub fn initial_states(&self) -> Named<[f64; N]> {
+        self.initial.into()
+    }
+
+    /// Flies the engagement ([`simulate`]) and keeps the problem with its solution.
+    pub fn simulate(
+        &self,
+        pursuer: &mut dyn Strategy<M, N>,
+        evader: &mut dyn Strategy<M, N>,
+    ) -> Solved<Self, EngageSolution<N>> {
+        Solved::new(self.clone(), simulate(self, pursuer, evader))
     }
 }
 

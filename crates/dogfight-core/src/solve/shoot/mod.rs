@@ -224,6 +224,12 @@ impl Extremal {
         let s = self.terminal.to_array();
         [s[0], s[1], s[2], s[3], s[4], s[5], s[6], self.duration]
     }
+
+    /// Both players' states at the start of the backward path `[x_P, x_E]`, in the
+    /// terminal frame of S (see [`Extremal::start`]).
+    pub fn start_states(&self) -> crate::pair::Pair<[f64; 6]> {
+        crate::pair::Pair::new(self.start[0], self.start[2])
+    }
 }
 
 /// Why no solution was returned.
