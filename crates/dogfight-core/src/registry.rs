@@ -65,7 +65,7 @@ const fn entry(
 }
 
 /// The strategies by name, with the models each fits.
-pub const STRATEGIES: [Entry; 9] = [
+pub const STRATEGIES: [Entry; 12] = [
     entry(
         "vectogram",
         &[ModelKind::Vectogram],
@@ -79,17 +79,32 @@ pub const STRATEGIES: [Entry; 9] = [
     entry(
         "pseudo",
         &[ModelKind::Standard],
-        "Ch. VII pseudo-optimal law: F = k_D V^2 C_Lmax, lift in the plane of F and V (Eqs 7-1..7-9)",
+        "Ch. VII pseudo-optimal law as printed: l = (r + v tau)/(R + D tau^2/2) at the smallest positive root of 6-95, sign kept (Eqs 6-96..6-98); F = k_D V^2 C_Lmax, lift in the plane of F and V (Eqs 7-1..7-9)",
     ),
     entry(
         "pseudo-bang",
         &[ModelKind::Standard],
-        "Ch. VII first variation: bank as pseudo, |C_L| = C_Lmax or 0 (zero-g model's bang-bang lift)",
+        "Ch. VII first variation, as printed: bank as pseudo, |C_L| = C_Lmax or 0 (zero-g model's bang-bang lift)",
     ),
     entry(
         "pseudo-energy",
         &[ModelKind::Standard],
-        "Ch. VII second variation: F from total energy (Eqs 7-10, 7-11)",
+        "Ch. VII second variation, as printed: F from total energy (Eqs 7-10, 7-11)",
+    ),
+    entry(
+        "pseudo-valid",
+        &[ModelKind::Standard],
+        "pseudo under the validity rule: roots of 6-95 with R + D tau^2/2 <= 0 skipped (not captures of the vectogram game); line of sight where none is left",
+    ),
+    entry(
+        "pseudo-bang-valid",
+        &[ModelKind::Standard],
+        "pseudo-bang under the validity rule (roots with R + D tau^2/2 <= 0 skipped)",
+    ),
+    entry(
+        "pseudo-energy-valid",
+        &[ModelKind::Standard],
+        "pseudo-energy under the validity rule (roots with R + D tau^2/2 <= 0 skipped)",
     ),
     entry(
         "app-b",
@@ -163,6 +178,9 @@ pub fn standard_law(name: &str, field: &str) -> Result<Box<dyn Strategy<Standard
         "pseudo" => Box::new(Pseudo::new(Variant::Pseudo)),
         "pseudo-bang" => Box::new(Pseudo::new(Variant::Bang)),
         "pseudo-energy" => Box::new(Pseudo::new(Variant::Energy)),
+        "pseudo-valid" => Box::new(Pseudo::valid(Variant::Pseudo)),
+        "pseudo-bang-valid" => Box::new(Pseudo::valid(Variant::Bang)),
+        "pseudo-energy-valid" => Box::new(Pseudo::valid(Variant::Energy)),
         "app-b" => Box::new(app_b::RangeAcceleration),
         "optimal" => Box::new(Optimal::new()),
         "pure-pursuit" => Box::new(PurePursuit),

@@ -175,6 +175,33 @@ fn every_number_in_the_prose_comes_from_the_values() {
     );
     // the thesis's printed numbers
     perturbed(|s| s.ch7.thesis.run2_time_to_go_start = 45.5, &["45.50 s"]);
+    // Run 2's time-to-go at the start as printed, and R + D tau^2/2 there
+    perturbed(
+        |s| s.ch7.runs[1].forward[0].time_to_go_start = Some(44.125),
+        &["is 44.12 s (thesis", "as printed 44.12 s, the smallest"],
+    );
+    perturbed(
+        |s| s.ch7.runs[1].forward[0].denominator_start = Some(-12345.0),
+        &["R + D tau^2/2 = -12345 ft"],
+    );
+    // the Value under the validity rule
+    perturbed(
+        |s| s.ch7.runs[1].forward_valid[0].capture_time = Some(5.875),
+        &["and the Value is 5.88 s (as printed"],
+    );
+    // the same-play column and the runs it names
+    perturbed(
+        |s| s.ch7.runs[0].identical_to_valid[0] = false,
+        &["In Runs 3 and 4 the pseudo law plays the same"],
+    );
+    // Run 2's first jump as printed
+    perturbed(
+        |s| {
+            let j = &mut s.ch7.runs[1].forward[0].jumps[0];
+            j.tau_before = Some(47.5);
+        },
+        &["jumping 47.50 ->"],
+    );
     // Run 3 crossing the surface instead of staying below it
     perturbed(
         |s| {
@@ -227,7 +254,10 @@ fn the_report_quotes_the_thesis_and_shows_the_tables() {
         "5014 ft",
         "dt = 0.2",
         "C_Lmax = 0.77",
-        "## Summary",
+        "## The pseudo law as printed and under the validity rule",
+        "pseudo-valid",
+        "| Run 2 time-to-go at the start | 46.89 s |",
+        "| Run 3 closest approach | 5014 ft at 10.0 s, no capture |",
     ] {
         assert!(md.contains(needle), "report lacks {needle}");
     }
@@ -241,9 +271,35 @@ fn the_report_quotes_the_thesis_and_shows_the_tables() {
     ] {
         assert!(!md.contains(bad), "report contains {bad:?}");
     }
-    // the summary comes first
-    let first = md.find("## ").unwrap();
-    assert_eq!(&md[first..first + 10], "## Summary");
+    // five lines of summary under the title, then the parameters and the runs' S1..S7
+    let title = "# Chapter VII reproduced\n\n";
+    assert!(md.starts_with(title), "{}", &md[..80]);
+    let lines: Vec<&str> = md[title.len()..]
+        .lines()
+        .take_while(|l| !l.is_empty())
+        .collect();
+    assert_eq!(lines.len(), 5, "{lines:#?}");
+    assert!(lines.iter().all(|l| l.starts_with("- **")), "{lines:#?}");
+    assert!(
+        lines[0].starts_with("- **Reproduced**") && lines[1].starts_with("- **Not reproduced**")
+    );
+    let first = md.find("\n## ").unwrap() + 1;
+    let params = &md[first..];
+    assert!(
+        params.starts_with("## Parameters and terminal conditions\n\nTerminal parameters"),
+        "{}",
+        &params[..80]
+    );
+    assert!(params.find("| run | S1, ft/s |").unwrap() < params.find("| quantity |").unwrap());
+    for needle in [
+        "| g |",
+        "| capture radius R |",
+        "| control update interval dt |",
+        "rtol",
+        "| k_D, 1/ft |",
+    ] {
+        assert!(md.contains(needle), "report lacks {needle}");
+    }
 }
 
 fn attributes<'a>(html: &'a str, name: &str) -> Vec<&'a str> {
@@ -331,12 +387,22 @@ fn json_files_keep_their_fields() {
         "open_loop_evader_cl_start",
         "open_loop_pursuer_cl_start",
         "forward",
-        "forward_pseudo_without_validity_condition",
+        "forward_valid",
+        "identical_to_valid",
         "thesis",
     ] {
         assert!(run.get(k).is_some(), "runs[1] lacks {k}");
     }
     assert_eq!(run["forward"].as_array().unwrap().len(), 3);
+    assert_eq!(run["forward_valid"].as_array().unwrap().len(), 3);
+    assert_eq!(run["forward_valid"][0]["law"], "pseudo-valid");
+    for k in [
+        "time_to_go_start",
+        "evader_time_to_go_start",
+        "denominator_start",
+    ] {
+        assert!(run["forward"][0].get(k).is_some(), "forward lacks {k}");
+    }
     let o = report::json::optimal(&s.optimal, &s.random, 1.0);
     for k in ["seconds", "runs", "random", "provenance"] {
         assert!(o.get(k).is_some(), "optimal.json lacks {k}");

@@ -70,7 +70,9 @@ class PursuitEvasionEnv(gym.Env):
     """One learning aircraft against a built-in law (module docs).
 
     Parameters: ``agent`` ("evader" or "pursuer"), ``opponent`` (a law of the standard
-    model: pseudo, pseudo-bang, pseudo-energy, app-b, optimal, pure-pursuit, open-loop),
+    model: pseudo, pseudo-bang, pseudo-energy (Ch. VII as printed), pseudo-valid,
+    pseudo-bang-valid, pseudo-energy-valid (under the validity rule), app-b, optimal,
+    pure-pursuit, open-loop; see ``dogfight.strategies()``),
     ``control_dt`` (s between decisions), ``max_time`` (s), ``start``, ``render_mode``
     (None or "ansi"), ``acmi_path`` (Tacview ACMI recording of every finished episode;
     ``{episode}`` and ``{seed}`` in the path are replaced), ``clmax``, ``durations`` (T range

@@ -1,5 +1,6 @@
-//! The time-to-go quartic of the spherical vectogram model, Eq. (6-95), and the law's
-//! validity rule R + D tau^2 / 2 > 0.
+//! The time-to-go quartic of the spherical vectogram model, Eq. (6-95): its smallest
+//! positive root (the time-to-go of the law as printed, Eqs 6-96..6-98) and its smallest
+//! root under the validity rule R + D tau^2 / 2 > 0 (which the thesis does not state).
 
 use super::{try_real_roots, PolyError, Quartic, Roots};
 use crate::geom::dot;
@@ -40,6 +41,10 @@ pub struct TimeToGo {
     pub valid_positive: usize,
     /// The smallest root tau > 0 with R + D tau^2/2 > 0; `None` when there is none.
     pub value: Option<f64>,
+    /// The smallest root tau > 0, valid or not: the time-to-go of Eqs (6-96)..(6-98) as
+    /// printed, which take "the smallest positive root" and state no validity rule; `None`
+    /// when there is no positive root.
+    pub smallest_positive: Option<f64>,
     /// r.r < R^2: the evader is already strictly inside the capture sphere.
     pub inside: bool,
     /// Set when there is no answer: non-finite input or coefficient (overflow), or the zero
@@ -55,6 +60,7 @@ impl TimeToGo {
             positive: 0,
             valid_positive: 0,
             value: None,
+            smallest_positive: None,
             inside: false,
             error: Some(error),
         }
@@ -112,9 +118,13 @@ pub fn time_to_go(r: [f64; 3], v: [f64; 3], capture_radius: f64, d: f64) -> Time
     let mut positive = 0;
     let mut valid_positive = 0;
     let mut value = None;
+    let mut smallest_positive = None;
     for &tau in roots.as_slice() {
         if tau > 0.0 {
             positive += 1;
+            if smallest_positive.is_none() {
+                smallest_positive = Some(tau);
+            }
             if capture_radius + 0.5 * d * tau * tau > 0.0 {
                 valid_positive += 1;
                 if value.is_none() {
@@ -129,6 +139,7 @@ pub fn time_to_go(r: [f64; 3], v: [f64; 3], capture_radius: f64, d: f64) -> Time
         positive,
         valid_positive,
         value,
+        smallest_positive,
         inside: c[0] > 0.0,
         error: None,
     }

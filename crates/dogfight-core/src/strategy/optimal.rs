@@ -9,8 +9,9 @@
 //! do not reach the residual [`crate::solve::shoot::ShootOptions::accept`] in
 //! [`Optimal::CHORD_STEPS`] steps does it fall back to Newton from the shifted guess and then
 //! to the cold solve. Where every attempt fails the update uses the Ch. VII pseudo-optimal
-//! law and flags the decision as a fallback; the cold solve is then retried only every
-//! [`Optimal::COLD_RETRY`] s (warm attempts from the last extremal at every update).
+//! law under the validity rule (`pseudo-valid`) and flags the decision as a fallback; the
+//! cold solve is then retried only every [`Optimal::COLD_RETRY`] s (warm attempts from the
+//! last extremal at every update).
 
 use super::pseudo::{Pseudo, Variant};
 use super::{Decision, Diagnostics, Observation, Strategy};
@@ -24,7 +25,8 @@ pub struct OptimalStats {
     pub chord: usize,
     /// Updates solved by Newton or the cold solve.
     pub newton: usize,
-    /// Updates that fell back to the pseudo-optimal law.
+    /// Updates that fell back to the pseudo-optimal law (`pseudo-valid`: under the validity
+    /// rule, so that the fallback never steers by a root that is not a capture).
     pub fallback: usize,
 }
 
@@ -75,7 +77,7 @@ impl Optimal {
             options,
             last: None,
             retry_cold_at: f64::NEG_INFINITY,
-            pseudo: Pseudo::new(Variant::Pseudo),
+            pseudo: Pseudo::valid(Variant::Pseudo),
             stats: OptimalStats::default(),
         }
     }

@@ -14,11 +14,20 @@
 //!   F_E = k_DE C_LEmax [V_E^2 + g (z_E - z_P)] (Eqs 7-10, 7-11), both clipped at 0; the
 //!   specific lift F |l x V^| gives C_L = F |l x V^| / (k_D V^2), clipped to C_Lmax.
 //!
-//! Fallback: where the quartic has no valid root the direction is the line of sight
-//! r / |r| (see [`super::vectogram::vectogram_direction_or_los`]), flagged in the
-//! diagnostics.
+//! Which root: the three laws take l = m = (r + v tau) / (R + D tau^2/2) exactly as Eqs
+//! (6-96)..(6-98) print it, with tau the smallest positive root of (6-95) and the sign of the
+//! denominator kept ([`Rule::Printed`]; where R + D tau^2/2 < 0, l points away from
+//! r + v tau). `pseudo-valid`, `pseudo-bang-valid` and `pseudo-energy-valid` are the same
+//! laws under the validity rule ([`Rule::Valid`]): roots with R + D tau^2/2 <= 0 are skipped,
+//! because such a root is not a capture of the vectogram game (see [`Rule::Valid`]). The
+//! thesis states no such rule; its account of Run 2 (a time-to-go of about 47 s at the
+//! start, collapsing to about 7 s near 0.6 s) is the printed law's.
+//!
+//! Fallback: where the rule finds no root the direction is the line of sight r / |r| (see
+//! [`super::vectogram::direction_or_los`]), flagged in the diagnostics.
 
 use super::vectogram::direction_or_los;
+pub use super::vectogram::Rule;
 use super::{Decision, Observation, Strategy};
 use crate::model::{lift_along, Lift, Standard};
 use crate::Player;
@@ -41,27 +50,58 @@ pub struct Pseudo {
     pub variant: Variant,
     /// `pseudo-bang`: |l x V^| below this gives C_L = 0.
     pub bang_threshold: f64,
-    /// Use only roots with R + D tau^2 / 2 > 0 (default). `false` takes the smallest positive
-    /// root whatever its validity, for comparison with the thesis.
-    pub require_valid: bool,
+    /// Which root of (6-95) and which sign: as printed (default) or under the validity rule.
+    pub rule: Rule,
 }
 
 impl Pseudo {
     /// The law's name in [`crate::registry`].
     pub fn variant_name(&self) -> &'static str {
-        match self.variant {
-            Variant::Pseudo => "pseudo",
-            Variant::Bang => "pseudo-bang",
-            Variant::Energy => "pseudo-energy",
+        match (self.variant, self.rule) {
+            (Variant::Pseudo, Rule::Printed) => "pseudo",
+            (Variant::Bang, Rule::Printed) => "pseudo-bang",
+            (Variant::Energy, Rule::Printed) => "pseudo-energy",
+            (Variant::Pseudo, Rule::Valid) => "pseudo-valid",
+            (Variant::Bang, Rule::Valid) => "pseudo-bang-valid",
+            (Variant::Energy, Rule::Valid) => "pseudo-energy-valid",
         }
     }
 
-    /// The law `variant` with the default threshold 1e-6.
+    /// The law `variant` as printed, with the default threshold 1e-6.
     pub fn new(variant: Variant) -> Self {
+        Self::with_rule(variant, Rule::Printed)
+    }
+
+    /// The law `variant` under the validity rule (`pseudo-valid`, ...).
+    pub fn valid(variant: Variant) -> Self {
+        Self::with_rule(variant, Rule::Valid)
+    }
+
+    /// F_P and F_E the law puts into (6-95): k_D V^2 C_Lmax at the current speeds (Eq. 7-6),
+    /// or, for `pseudo-energy`, from total energy (Eqs 7-10, 7-11), clipped at 0.
+    pub fn forces(&self, model: &Standard, xp: &[f64; 6], xe: &[f64; 6]) -> [f64; 2] {
+        let [ap, ae] = &model.aircraft;
+        let (vp, ve) = (xp[3], xe[3]);
+        match self.variant {
+            Variant::Pseudo | Variant::Bang => {
+                [ap.k_d * vp * vp * ap.cl_max, ae.k_d * ve * ve * ae.cl_max]
+            }
+            Variant::Energy => {
+                let dz = xe[2] - xp[2];
+                [
+                    (ap.k_d * ap.cl_max * (vp * vp - model.g * dz)).max(0.0),
+                    (ae.k_d * ae.cl_max * (ve * ve + model.g * dz)).max(0.0),
+                ]
+            }
+        }
+    }
+
+    /// The law `variant` under `rule`, with the default threshold 1e-6.
+    pub fn with_rule(variant: Variant, rule: Rule) -> Self {
         Pseudo {
             variant,
             bang_threshold: 1e-6,
-            require_valid: true,
+            rule,
         }
     }
 }
@@ -75,22 +115,8 @@ impl Strategy<Standard, 6> for Pseudo {
         let model = obs.model;
         let (xp, xe) = obs.states();
         let (r, v) = obs.relative();
-        let [ap, ae] = &model.aircraft;
-        let (vp, ve) = (xp[3], xe[3]);
-        let (fp, fe) = match self.variant {
-            Variant::Pseudo | Variant::Bang => {
-                (ap.k_d * vp * vp * ap.cl_max, ae.k_d * ve * ve * ae.cl_max)
-            }
-            Variant::Energy => {
-                let dz = xe[2] - xp[2];
-                (
-                    (ap.k_d * ap.cl_max * (vp * vp - model.g * dz)).max(0.0),
-                    (ae.k_d * ae.cl_max * (ve * ve + model.g * dz)).max(0.0),
-                )
-            }
-        };
-        let (l, diagnostics) =
-            direction_or_los(&r, &v, obs.capture_radius, fp - fe, self.require_valid);
+        let [fp, fe] = self.forces(model, xp, xe);
+        let (l, diagnostics) = direction_or_los(&r, &v, obs.capture_radius, fp - fe, self.rule);
         let me = obs.me;
         let a = &model.aircraft[me.index()];
         let x = obs.own;

@@ -23,34 +23,82 @@ pub fn vectogram_direction(
     (dir, ttg)
 }
 
-/// The direction the vectogram-based laws use, with the documented fallback: where (6-95)
+/// The direction the vectogram law uses, with the documented fallback: where (6-95)
 /// has no valid root, the line of sight r / |r| (the limit of l as tau -> 0, Eqs 6-79..6-81),
-/// and the diagnostics.
+/// and the diagnostics. This is [`direction_or_los`] under [`Rule::Valid`].
 pub fn vectogram_direction_or_los(
     r: &[f64; 3],
     v: &[f64; 3],
     capture_radius: f64,
     d: f64,
 ) -> ([f64; 3], Diagnostics) {
-    direction_or_los(r, v, capture_radius, d, true)
+    direction_or_los(r, v, capture_radius, d, Rule::Valid)
 }
 
-/// As [`vectogram_direction_or_los`]; with `require_valid` false the smallest positive root
-/// is used even where R + D tau^2 / 2 <= 0 (the validity condition ignored, for comparison
-/// with the thesis, which does not state it).
+/// Which root of (6-95) a vectogram-based law takes, and how it turns it into l = m.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Rule {
+    /// Eqs (6-96)..(6-98) as printed: tau is the smallest positive root of (6-95), whatever
+    /// the sign of R + D tau^2/2, and l = m = (r + v tau) / (R + D tau^2/2) with that sign
+    /// kept. Where R + D tau^2/2 < 0, l points away from r + v tau.
+    #[default]
+    Printed,
+    /// The validity rule: roots with R + D tau^2/2 <= 0 are skipped, and l = m =
+    /// (r + v tau) / (R + D tau^2/2) at the smallest remaining positive root (the
+    /// denominator is then positive, so l is along r + v tau). Such a root is not a capture
+    /// of the vectogram game: (6-95) is (6-93), |r + v tau| = R + D tau^2/2, squared, and a
+    /// negative right-hand side is no distance. At it the relative position lies on the
+    /// sphere of radius |R + D tau^2/2| only because squaring let in the mirror image
+    /// -(R + D tau^2/2); optimal play from there does not end on the capture sphere. The
+    /// thesis does not state the rule.
+    Valid,
+}
+
+impl Rule {
+    /// The time-to-go this rule takes from the roots.
+    pub fn time_to_go(self, ttg: &TimeToGo) -> Option<f64> {
+        match self {
+            Rule::Printed => ttg.smallest_positive,
+            Rule::Valid => ttg.value,
+        }
+    }
+}
+
+/// l = m = (r + v tau) / (R + D tau^2/2), Eqs (6-96)..(6-98), sign of the denominator kept.
+/// At a root of (6-95) |r + v tau| = |R + D tau^2/2| (Eq. 6-93), so l is a unit vector; it is
+/// computed as sign(R + D tau^2/2) (r + v tau) / |r + v tau|, the same direction with the
+/// rounding of tau removed (and, for a positive denominator, bit for bit the direction of
+/// [`vectogram_direction`]). `None` where the denominator or r + v tau vanishes (no
+/// direction).
+pub fn printed_direction(
+    r: &[f64; 3],
+    v: &[f64; 3],
+    capture_radius: f64,
+    d: f64,
+    tau: f64,
+) -> Option<[f64; 3]> {
+    let den = capture_radius + 0.5 * d * tau * tau;
+    if den == 0.0 || den.is_nan() {
+        return None;
+    }
+    let q = unit(&[r[0] + v[0] * tau, r[1] + v[1] * tau, r[2] + v[2] * tau])?;
+    Some(if den > 0.0 { q } else { [-q[0], -q[1], -q[2]] })
+}
+
+/// The direction l = m of Eqs (6-96)..(6-98) under `rule`, with the documented fallback:
+/// where the rule finds no root (no positive root; under [`Rule::Valid`], no valid one), the
+/// line of sight r / |r| (the limit of l as tau -> 0, Eqs 6-79..6-81), flagged in the
+/// diagnostics. The diagnostics' time-to-go is the root the rule took.
 pub fn direction_or_los(
     r: &[f64; 3],
     v: &[f64; 3],
     capture_radius: f64,
     d: f64,
-    require_valid: bool,
+    rule: Rule,
 ) -> ([f64; 3], Diagnostics) {
-    let (mut dir, ttg) = vectogram_direction(r, v, capture_radius, d);
-    let mut tau = ttg.value;
-    if !require_valid && tau.is_none() {
-        tau = ttg.roots.iter().copied().find(|&x| x > 0.0);
-        dir = tau.and_then(|t| unit(&[r[0] + v[0] * t, r[1] + v[1] * t, r[2] + v[2] * t]));
-    }
+    let ttg = time_to_go(*r, *v, capture_radius, d);
+    let tau = rule.time_to_go(&ttg);
+    let dir = tau.and_then(|t| printed_direction(r, v, capture_radius, d, t));
     let diagnostics = Diagnostics {
         time_to_go: tau,
         roots: Some(ttg.roots),

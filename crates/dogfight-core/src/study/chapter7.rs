@@ -5,8 +5,9 @@
 //!   (standard, Eqs 3-14..3-19 and 4-45..4-50; zero-g, Ch. V; spherical vectogram, Ch. VI),
 //!   through the capture sphere as the thesis's figures are (Figs 3-30);
 //! - both aircraft flown forward from the standard model's start with the pseudo-optimal law
-//!   (Eqs 7-1..7-9) and its two variations (bang lift; energy-based F, Eqs 7-10, 7-11), and
-//!   once more without the validity condition R + D tau^2/2 > 0;
+//!   (Eqs 7-1..7-9) and its two variations (bang lift; energy-based F, Eqs 7-10, 7-11), each
+//!   as printed (smallest positive root of 6-95, sign of R + D tau^2/2 kept, Eqs 6-96..6-98)
+//!   and once more under the validity rule R + D tau^2/2 > 0 (`pseudo-valid`, ...);
 //! - the sensitivity of the pseudo-law capture time to the update interval ([`DTS`]) and to
 //!   C_Lmax ([`CLMAXES`], start states recomputed);
 //! - the jumps of the time-to-go ([`crate::kind::path::is_jump`]) and the thesis's printed
@@ -139,7 +140,7 @@ pub struct Jump {
 /// One forward flight, both aircraft on the same law.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Forward {
-    /// `pseudo`, `pseudo-bang` or `pseudo-energy`.
+    /// `pseudo`, `pseudo-bang`, `pseudo-energy` or one of their `-valid` forms.
     pub law: &'static str,
     /// How it ended (`Outcome::name`).
     pub outcome: &'static str,
@@ -151,6 +152,12 @@ pub struct Forward {
     pub min_range_time: f64,
     /// The pursuer's time-to-go at the start, s.
     pub time_to_go_start: Option<f64>,
+    /// The evader's time-to-go at the start, s (the same root: both players solve (6-95)
+    /// for the same r, v and D).
+    pub evader_time_to_go_start: Option<f64>,
+    /// R + D tau^2/2 at the pursuer's time-to-go at the start, ft (its sign is the sign
+    /// of l = (r + v tau)/(R + D tau^2/2) against r + v tau).
+    pub denominator_start: Option<f64>,
     /// Every real root of (6-95) for the pursuer at the start, s.
     pub roots_start: Vec<f64>,
     /// The evader's C_L at the start.
@@ -222,10 +229,14 @@ pub struct Run {
     pub open_loop_evader_cl_start: f64,
     /// The open-loop pursuer's C_L at the start.
     pub open_loop_pursuer_cl_start: f64,
-    /// Pseudo, bang, energy.
+    /// Pseudo, bang, energy, as printed (Eqs 6-96..6-98).
     pub forward: Vec<Forward>,
-    /// The pseudo law without the validity condition.
-    pub forward_pseudo_without_validity_condition: Forward,
+    /// The same three under the validity rule (`pseudo-valid`, `pseudo-bang-valid`,
+    /// `pseudo-energy-valid`).
+    pub forward_valid: Vec<Forward>,
+    /// Per law: the flight as printed is the flight under the validity rule, update for
+    /// update (every root the printed law took was valid).
+    pub identical_to_valid: Vec<bool>,
     /// The thesis's numbers.
     pub thesis: RunThesis,
 }
@@ -244,6 +255,11 @@ impl Run {
     /// The energy-F flight.
     pub fn energy(&self) -> &Forward {
         &self.forward[2]
+    }
+
+    /// The `pseudo-valid` flight.
+    pub fn pseudo_valid(&self) -> &Forward {
+        &self.forward_valid[0]
     }
 
     /// The pseudo law's capture time agrees with the thesis ([`AGREEMENT_TOL`]).
@@ -295,8 +311,10 @@ pub struct RunPaths {
     pub vectogram: BackwardSolution<6>,
     /// `[x_P, x_E]` of the standard model 10 s before capture.
     pub start: [[f64; 6]; 2],
-    /// The pseudo, bang and energy flights from `start`.
+    /// The pseudo, bang and energy flights from `start`, as printed.
     pub forward: Vec<EngageSolution<6>>,
+    /// The same under the validity rule.
+    pub forward_valid: Vec<EngageSolution<6>>,
 }
 
 impl RunPaths {
@@ -437,6 +455,10 @@ impl Case {
         let (mut p, mut e) = (law, law);
         let sol = simulate(&ep, &mut p, &mut e);
         let first = &sol.updates[0];
+        let denominator_start = first.diagnostics[0].time_to_go.map(|tau| {
+            let [fp, fe] = law.forces(&self.model, &self.start[0], &self.start[1]);
+            self.capture_radius + 0.5 * (fp - fe) * tau * tau
+        });
         let mut dmax = [0.0f64; 2];
         for u in sol.updates.iter().filter(|u| u.t <= DURATION) {
             let ol = self.open_loop.path_at(u.t);
@@ -470,6 +492,8 @@ impl Case {
             min_range: sol.min_range,
             min_range_time: sol.min_range_time,
             time_to_go_start: first.diagnostics[0].time_to_go,
+            evader_time_to_go_start: first.diagnostics[1].time_to_go,
+            denominator_start,
             roots_start: first.diagnostics[0]
                 .roots
                 .map(|r| r.as_slice().to_vec())
@@ -531,14 +555,16 @@ fn run_one(params: &GameParams, run: usize) -> Result<RunOutput, Error> {
     let case = Case::new(params, ol);
     let mut forwards = Vec::new();
     let mut flights = Vec::new();
+    let mut forwards_valid = Vec::new();
+    let mut flights_valid = Vec::new();
     for v in [Variant::Pseudo, Variant::Bang, Variant::Energy] {
         let (f, sol) = case.fly(Pseudo::new(v), FORWARD_DT)?;
         forwards.push(f);
         flights.push(sol);
+        let (f, sol) = case.fly(Pseudo::valid(v), FORWARD_DT)?;
+        forwards_valid.push(f);
+        flights_valid.push(sol);
     }
-    let mut nv = Pseudo::new(Variant::Pseudo);
-    nv.require_valid = false;
-    let (fnv, _) = case.fly(nv, FORWARD_DT)?;
 
     // Sensitivity: dt (pseudo law), and C_Lmax (backward and forward redone); the settings
     // of the main flight are not flown again.
@@ -571,7 +597,12 @@ fn run_one(params: &GameParams, run: usize) -> Result<RunOutput, Error> {
         open_loop_evader_cl_start: ol_cl[1],
         open_loop_pursuer_cl_start: ol_cl[0],
         forward: forwards,
-        forward_pseudo_without_validity_condition: fnv,
+        forward_valid: forwards_valid,
+        identical_to_valid: flights
+            .iter()
+            .zip(&flights_valid)
+            .map(|(a, b)| a == b)
+            .collect(),
         thesis: RunThesis {
             value: THESIS.value[run],
             bang: THESIS.bang[run],
@@ -587,6 +618,7 @@ fn run_one(params: &GameParams, run: usize) -> Result<RunOutput, Error> {
         vectogram,
         start: case.start,
         forward: flights,
+        forward_valid: flights_valid,
     };
     Ok((out, paths, dt_row, cl_row))
 }
