@@ -424,9 +424,9 @@ fn fallbacks_reach_the_json_the_csv_and_the_summary() {
             "--initial",
             init.to_str().unwrap(),
             "--pursuer",
-            "pseudo",
+            "pseudo-valid",
             "--evader",
-            "pseudo",
+            "pseudo-valid",
         ];
         let mut with_json = args.to_vec();
         with_json.extend([
@@ -479,7 +479,8 @@ fn fallbacks_reach_the_json_the_csv_and_the_summary() {
                 line.contains(&format!("{who} {n} updates from {first:.4} s")),
                 "{line}"
             );
-            // The pseudo law falls back exactly where (6-95) has no valid time-to-go.
+            // The pseudo law under the validity rule falls back exactly where (6-95) has no
+            // valid time-to-go.
             for r in &fell {
                 assert_eq!(
                     r[&format!("{p}_time_to_go")],
@@ -492,8 +493,55 @@ fn fallbacks_reach_the_json_the_csv_and_the_summary() {
     }
     assert!(
         seen_fallback,
-        "Run 2's escape uses the pseudo law's fallback"
+        "Run 2's escape uses the pseudo-valid law's fallback"
     );
+}
+
+#[test]
+fn run_2_pseudo_as_printed_records_the_smallest_positive_root() {
+    // simulate --pursuer pseudo --evader pseudo from Run 2's 10 s start follows the printed
+    // law: at every update each player's time-to-go (a CSV column) is the smallest positive
+    // root of (6-95) among the roots the CSV records, valid or not; at the start that is the
+    // evader's ~50 s (C_Lmax = 0.75), a root with R + D tau^2/2 < 0 that pseudo-valid skips.
+    let dir = tempfile::tempdir().unwrap();
+    let init = backward_json(dir.path(), 2);
+    let mut first_tau = Vec::new();
+    for law in ["pseudo", "pseudo-valid"] {
+        let csv = dir.path().join(format!("{law}.csv"));
+        let o = dogfight(&[
+            "simulate",
+            "--initial",
+            init.to_str().unwrap(),
+            "--pursuer",
+            law,
+            "--evader",
+            law,
+            "--csv",
+            csv.to_str().unwrap(),
+            "--fallback-columns",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let rows = csv_rows(&std::fs::read_to_string(&csv).unwrap());
+        for r in &rows {
+            for p in ["p", "e"] {
+                let roots: Vec<f64> = (1..=4)
+                    .filter_map(|k| r[&format!("{p}_root{k}")].parse().ok())
+                    .collect();
+                let smallest = roots.iter().copied().find(|&t| t > 0.0);
+                let tau: Option<f64> = r[&format!("{p}_time_to_go")].parse().ok();
+                if law == "pseudo" {
+                    assert_eq!(tau, smallest, "{p} at t = {}", r["t"]);
+                    assert_eq!(r[&format!("{p}_fallback")], "0");
+                } else if let Some(t) = tau {
+                    assert!(roots.contains(&t), "{p} at t = {}", r["t"]);
+                }
+            }
+        }
+        first_tau.push(rows[0]["e_time_to_go"].parse::<f64>().ok());
+    }
+    let tau = first_tau[0].expect("the printed law has a time-to-go at the start");
+    assert!((45.0..55.0).contains(&tau), "{tau}");
+    assert_eq!(first_tau[1], None, "pseudo-valid skips it");
 }
 
 #[test]

@@ -187,7 +187,7 @@ fn every_number_in_the_prose_comes_from_the_values() {
     // the Value under the validity rule
     perturbed(
         |s| s.ch7.runs[1].forward_valid[0].capture_time = Some(5.875),
-        &["and the Value is 5.88 s (as printed"],
+        &["and the capture time is 5.88 s (as printed"],
     );
     // the same-play column and the runs it names
     perturbed(

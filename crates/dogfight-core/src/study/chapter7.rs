@@ -137,6 +137,18 @@ pub struct Jump {
     pub tau_after: Option<f64>,
 }
 
+/// A change of the number of positive roots of the pursuer's (6-95) between two
+/// consecutive updates (the root structure: 1 or 3 for D > 0, 0 or 2 valid for D < 0).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RootChange {
+    /// The update after the change, s.
+    pub t: f64,
+    /// Positive roots (with multiplicity, valid or not) at the update before.
+    pub before: usize,
+    /// At the update after.
+    pub after: usize,
+}
+
 /// One forward flight, both aircraft on the same law.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Forward {
@@ -166,6 +178,12 @@ pub struct Forward {
     pub pursuer_cl_start: f64,
     /// Jumps of the pursuer's time-to-go.
     pub jumps: Vec<Jump>,
+    /// Changes of the number of positive roots of the pursuer's (6-95).
+    pub root_changes: Vec<RootChange>,
+    /// The time of the last update, s.
+    pub t_last: f64,
+    /// Every real root of the pursuer's (6-95) at the last update, s.
+    pub roots_last: Vec<f64>,
     /// Largest distance over the first 10 s (or until capture) of each aircraft from its
     /// open-loop minimax path at the same time, ft, `[pursuer, evader]`.
     pub max_distance_from_open_loop: [f64; 2],
@@ -485,6 +503,26 @@ impl Case {
                 tau_after: series[i].1,
             })
             .collect();
+        let roots = |u: &crate::solve::engage::Update<6>| -> Vec<f64> {
+            u.diagnostics[0]
+                .roots
+                .map(|r| r.as_slice().to_vec())
+                .unwrap_or_default()
+        };
+        let positive = |u| roots(u).iter().filter(|&&x| x > 0.0).count();
+        let root_changes = sol
+            .updates
+            .windows(2)
+            .filter_map(|w| {
+                let (before, after) = (positive(&w[0]), positive(&w[1]));
+                (before != after).then_some(RootChange {
+                    t: w[1].t,
+                    before,
+                    after,
+                })
+            })
+            .collect();
+        let last = sol.updates.last().unwrap_or(first);
         let f = Forward {
             law: law.variant_name(),
             outcome: sol.outcome.name(),
@@ -501,6 +539,9 @@ impl Case {
             evader_cl_start: cl(&first.controls[1]),
             pursuer_cl_start: cl(&first.controls[0]),
             jumps,
+            root_changes,
+            t_last: last.t,
+            roots_last: roots(last),
             max_distance_from_open_loop: dmax,
         };
         Ok((f, sol))

@@ -259,6 +259,32 @@ fn run_2_as_printed_starts_on_the_smallest_positive_root() {
 }
 
 #[test]
+fn root_changes_chain_from_the_start_to_the_last_update() {
+    let ch = study();
+    for run in &ch.runs {
+        for f in run.forward.iter().chain(&run.forward_valid) {
+            let positive = |roots: &[f64]| roots.iter().filter(|&&x| x > 0.0).count();
+            let mut n = positive(&f.roots_start);
+            let mut t = 0.0;
+            for c in &f.root_changes {
+                assert_eq!(c.before, n, "run {} {}: {c:?}", run.run, f.law);
+                assert!(c.after != c.before && c.t > t);
+                (n, t) = (c.after, c.t);
+            }
+            assert_eq!(n, positive(&f.roots_last), "run {} {}", run.run, f.law);
+            assert!(f.t_last >= t);
+        }
+    }
+    // Run 3 (D > 0 throughout): 1 or 3 positive roots
+    let f3 = ch.runs[2].pseudo();
+    assert!(
+        f3.root_changes.iter().all(|c| [1, 3].contains(&c.after)),
+        "{:?}",
+        f3.root_changes
+    );
+}
+
+#[test]
 fn runs_1_3_and_4_are_the_same_under_either_rule() {
     let ch = study();
     for k in [0usize, 2, 3] {

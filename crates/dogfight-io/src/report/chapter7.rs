@@ -4,6 +4,37 @@ use std::fmt::Write as _;
 
 use dogfight_core::study::chapter7::{Chapter7, Forward, Jump, Run};
 
+/// The pursuer's root structure along a flight: the changes of the number of positive roots
+/// and the roots at the last update.
+fn root_structure(f: &Forward) -> String {
+    let changes: Vec<String> = f
+        .root_changes
+        .iter()
+        .take(4)
+        .map(|c| format!("{} -> {} at {:.2} s", c.before, c.after, c.t))
+        .collect();
+    let last: Vec<String> = f
+        .roots_last
+        .iter()
+        .filter(|x| **x > 0.0)
+        .map(|x| format!("{x:.2}"))
+        .collect();
+    format!(
+        "positive roots {}; at the last update ({:.2} s) {} s",
+        if changes.is_empty() {
+            "unchanged".to_string()
+        } else {
+            changes.join(", ")
+        },
+        f.t_last,
+        if last.is_empty() {
+            "none".to_string()
+        } else {
+            last.join(", ")
+        }
+    )
+}
+
 use super::markdown::{and_list, capture, opt, runs, Section, Table};
 
 /// The thesis's capture time for a run, with Run 3's closest approach where it is known.
@@ -271,6 +302,12 @@ pub fn printed_and_valid(ch7: &Chapter7) -> Section {
             jump_text(&f.jumps),
             jump_text(&fv.jumps),
         ]);
+        d.row([
+            "Run 3 root structure of (6-95)".to_string(),
+            "three positive roots to one".to_string(),
+            root_structure(f),
+            root_structure(fv),
+        ]);
         let closest = |f: &Forward| {
             format!(
                 "{:.1} ft at {:.2} s, {}",
@@ -377,8 +414,8 @@ fn explained(ch7: &Chapter7, r2: &Run) -> String {
         "neither is the closer"
     };
     items.push(format!(
-        "the Value: {} as printed, {} under the rule, against the thesis's {} ({closer}; \
-         agreement would need {tol} s)",
+        "the capture time (the thesis's Value): {} as printed, {} under the rule, against the \
+         thesis's {} ({closer}; agreement would need {tol} s)",
         capture(f.capture_time),
         capture(fv.capture_time),
         capture(r2.thesis.value)
@@ -387,9 +424,12 @@ fn explained(ch7: &Chapter7, r2: &Run) -> String {
     for (i, item) in items.iter().enumerate() {
         let _ = writeln!(out, "- {item}{}", if i + 1 == n { "." } else { ";" });
     }
+    let cl_err = |c: f64| (c.abs() - th.run2_evader_cl_pseudo).abs();
+    let cl_explained = cl_err(f.evader_cl_start) < cl_err(fv.evader_cl_start);
     let explains: Vec<&str> = [
         (start_explained, "the long time-to-go at the start"),
         (jump_explained, "its collapse in the first second"),
+        (cl_explained, "the evader's C_L at the start"),
     ]
     .iter()
     .filter(|(yes, _)| *yes)
@@ -639,7 +679,7 @@ fn run2_line(ch7: &Chapter7, r2: &Run, start_d: Option<f64>) -> String {
     format!(
         "**Run 2**: as printed the time-to-go at the start is {} (thesis {:.2} s{d}), {jump} \
          (thesis {:.2} -> {:.2} s near {:.1} s){}; under the validity rule that root is {}, \
-         and the Value is {} (as printed {}).",
+         and the capture time is {} (as printed {}).",
         secs(f.time_to_go_start),
         th.run2_time_to_go_start,
         th.run2_jump.from,
@@ -651,7 +691,7 @@ fn run2_line(ch7: &Chapter7, r2: &Run, start_d: Option<f64>) -> String {
             ""
         },
         if fv.time_to_go_start.is_none() {
-            "skipped, there is no time-to-go, and the law flies the line of sight"
+            "skipped (no time-to-go: the law flies the line of sight)"
         } else {
             "kept"
         },
