@@ -7,6 +7,8 @@
 //!   feedback plays optimal vs optimal, pseudo vs optimal, optimal vs pseudo;
 //! - [`random_starts`]: the boundary-value solver on starts drawn by backward integration
 //!   from random terminal parameters;
+//! - [`envelope`]: the standard model's Value over a 2-D slice of starts (issue 16), by
+//!   continuation of the field of extremals across a grid;
 //! - [`capture_region`]: the vectogram game of kind over a (rho, v_r, v_t) grid, verified by
 //!   play and by a level set, and the Runs 2-3 pseudo-law engagements in those coordinates.
 //!
@@ -16,6 +18,7 @@
 
 pub mod capture_region;
 pub mod chapter7;
+pub mod envelope;
 pub mod optimal_play;
 pub mod random_starts;
 
