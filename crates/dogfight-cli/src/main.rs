@@ -50,6 +50,9 @@ enum Command {
     /// The open-loop minimax trajectory (standard model) from an initial state of both
     /// aircraft: S1..S7 and T by shooting, verified, with failures classified.
     Solve(solve_cmd::SolveArgs),
+    /// Engagement envelope: the standard model's Value (minimax capture time) over a 2-D
+    /// slice of starts, classed, compared with laws and the vectogram model, verified.
+    Envelope(cmd::envelope::EnvelopeArgs),
     /// Many trajectories at once, one summary row each, resumable and shardable.
     #[command(subcommand)]
     Sweep(cmd::sweep::SweepCommand),
@@ -87,6 +90,7 @@ fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Simulate(a) => cmd::simulate::run(&a.job()?, &a.out, a.fallback_columns),
         Command::Plot(a) => cmd::plot::run(&a.job()?),
         Command::Sweep(c) => cmd::sweep::run(&c),
+        Command::Envelope(a) => cmd::envelope::run(&a),
         Command::Reproduce(a) => Ok(reproduce::run(a)?),
         Command::CaptureRegion(a) => Ok(capture_region::run(a)?),
         Command::Solve(a) => Ok(solve_cmd::run(a)?),

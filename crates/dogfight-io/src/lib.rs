@@ -4,6 +4,7 @@
 //! ([`report`]). Nothing numeric lives here.
 
 pub mod acmi;
+pub mod envelope;
 pub mod initial;
 pub mod markup;
 pub mod output;

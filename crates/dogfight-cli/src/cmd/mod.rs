@@ -2,6 +2,7 @@
 //! into a job once, runs it and writes the results.
 
 pub mod backward;
+pub mod envelope;
 pub mod plot;
 pub mod runs;
 pub mod simulate;

@@ -37,7 +37,7 @@
 //!    waves.
 //!
 //! Each wave, each batch of cold solves and each batch of plays is a list of independent
-//! items mapped in input order ([`super::map`], on rayon with the `parallel` feature), and
+//! items mapped in input order (on rayon with the `parallel` feature), and
 //! what enters a wave depends only on the results of earlier ones: the map is the same
 //! whatever the number of threads.
 //!
@@ -75,7 +75,7 @@ use super::map;
 use crate::error::{finite, positive, Error};
 use crate::game::TerminalParams;
 use crate::geom::wrap_angle;
-use crate::model::{Flight, Model, Standard};
+use crate::model::{Model, Standard};
 use crate::quartic::time_to_go;
 use crate::registry;
 use crate::rng;
@@ -88,6 +88,7 @@ use crate::solve::shoot::termination::Meter;
 use crate::solve::shoot::{
     invariants, saddle_index, Budget, ShootOptions, Shooter, SolveError, Target, NX, SADDLE_RULE,
 };
+use crate::strategy::optimal::Optimal;
 use crate::{GameParams, Player};
 
 /// Most points on one axis.
@@ -112,6 +113,26 @@ pub const COLD_BRANCH_BUDGET: Budget = Budget {
     max_iterations: 300,
     max_evaluations: 4000,
 };
+/// The solver options of `optimal` in the evidence of play (`base` with the budgets below), where no extremal was found
+/// from the start: its cold solves (at the start and every 0.5 s after a failed update,
+/// [`Optimal::COLD_RETRY`]) bounded to 40 iterations without the homotopy, so that a play
+/// costs about as much as a few failed warm attempts, not dozens of full cold solves.
+pub fn evidence_shoot(base: &ShootOptions) -> ShootOptions {
+    ShootOptions {
+        budget: Budget {
+            max_iterations: 40,
+            max_evaluations: 1500,
+        },
+        branch_budget: Budget {
+            max_iterations: 1,
+            max_evaluations: 1,
+        },
+        deadline: None,
+        verify: false,
+        folds: false,
+        ..*base
+    }
+}
 /// Tolerance of the verification's backward landing, relative (angles: absolute in rad
 /// where below 1).
 pub const LANDING_TOL: f64 = 1e-6;
@@ -194,7 +215,9 @@ pub struct EnvelopeOptions {
     /// The comparison laws (standard-model laws of [`crate::registry`]), played from every
     /// start with both sides on the law, and in the evidence of play.
     pub laws: Vec<String>,
-    /// Whether `optimal` is in the evidence of play (it is the costliest law).
+    /// Whether `optimal` is in the evidence of play, re-solving with [`evidence_shoot`]
+    /// (default false: even so it is the costliest law, seconds per play where no extremal
+    /// exists).
     pub play_optimal: bool,
     /// The cold-solved seed lattice: every `seed_stride`-th index of each axis from both
     /// ends (at least 1).
@@ -217,7 +240,7 @@ impl Default for EnvelopeOptions {
                 ..EngageOptions::default()
             },
             laws: vec!["pseudo".to_string(), "pure-pursuit".to_string()],
-            play_optimal: true,
+            play_optimal: false,
             seed_stride: 10,
             verify_samples: 20,
             seed: 1971,
@@ -833,8 +856,9 @@ impl EnvelopeProblem {
         v
     }
 
-    /// Plays `[pursuer, evader]` laws from cell `k` until capture or max_time.
-    fn play(&self, k: usize, laws: [&str; 2]) -> Option<f64> {
+    /// Plays `[pursuer, evader]` laws from cell `k` until capture or max_time; with `cheap`,
+    /// `optimal` re-solves with [`evidence_shoot`].
+    fn play(&self, k: usize, laws: [&str; 2], cheap: bool) -> Option<f64> {
         let opts = EngageOptions {
             max_time: self.max_time,
             ..self.options.play
@@ -846,8 +870,17 @@ impl EnvelopeProblem {
             opts,
         )
         .ok()?;
-        let mut p = registry::standard_law(laws[0], "pursuer").ok()?;
-        let mut e = registry::standard_law(laws[1], "evader").ok()?;
+        let law = |name: &str, field: &str| -> Option<registry::Law<Standard, 6>> {
+            if name == "optimal" && cheap {
+                Some(Box::new(Optimal::with_options(evidence_shoot(
+                    &self.options.shoot,
+                ))))
+            } else {
+                registry::standard_law(name, field).ok()
+            }
+        };
+        let mut p = law(laws[0], "pursuer")?;
+        let mut e = law(laws[1], "evader")?;
         engage::simulate(&ep, p.as_mut(), e.as_mut())
             .capture_time
             .filter(|t| *t <= self.max_time)
@@ -880,7 +913,7 @@ impl EnvelopeProblem {
                     (true, Some(l)) => diagonal[l],
                     _ => {
                         plays += 1;
-                        self.play(k, [p, e])
+                        self.play(k, [p, e], true)
                     }
                 };
                 match t {
@@ -917,7 +950,7 @@ pub fn solve(p: &EnvelopeProblem) -> EnvelopeSolution {
             return (vec![Some(0.0); laws.len()], Some(0.0));
         }
         (
-            laws.iter().map(|l| p.play(k, [l, l])).collect(),
+            laws.iter().map(|l| p.play(k, [l, l], false)).collect(),
             p.vectogram_value(k),
         )
     });
@@ -1261,9 +1294,9 @@ pub fn verify(p: &EnvelopeProblem, s: &EnvelopeSolution, plays: bool) -> Verific
         });
         let (optimal, pseudo_pursuer, pseudo_evader) = if plays {
             (
-                p.play(k, ["optimal", "optimal"]),
-                p.play(k, ["pseudo", "optimal"]),
-                p.play(k, ["optimal", "pseudo"]),
+                p.play(k, ["optimal", "optimal"], false),
+                p.play(k, ["pseudo", "optimal"], false),
+                p.play(k, ["optimal", "pseudo"], false),
             )
         } else {
             (None, None, None)
@@ -1298,15 +1331,5 @@ pub fn verify(p: &EnvelopeProblem, s: &EnvelopeSolution, plays: bool) -> Verific
             .filter(|c| c.pseudo_evader_ok(value(c)))
             .count(),
         checks,
-    }
-}
-
-/// A flight of the slice's pursuer (for drawing the aircraft at its start).
-pub fn pursuer_flight(p: &EnvelopeProblem) -> Flight {
-    Flight {
-        pos: [0.0; 3],
-        speed: p.pursuer.v,
-        gamma: p.pursuer.gamma,
-        chi: 0.0,
     }
 }

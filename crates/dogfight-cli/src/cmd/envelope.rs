@@ -1,0 +1,96 @@
+//! `dogfight envelope --scenario FILE.toml --out DIR [--threads N]`: the standard model's
+//! Value over a slice of starts (`dogfight_core::study::envelope`), written as
+//! `DIR/envelope.csv`, `DIR/summary.json` and `DIR/envelope.svg` (`dogfight_io::envelope`).
+
+use dogfight_core::study::envelope::Class;
+use dogfight_io::envelope::{read_job, solve_job, summary, svg, write_csv};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+use crate::cmd::write_file;
+use crate::error::{CliError, Result};
+
+/// The files written into `--out`.
+pub const OUTPUTS: [&str; 3] = ["envelope.csv", "summary.json", "envelope.svg"];
+
+#[derive(clap::Args)]
+pub struct EnvelopeArgs {
+    /// Scenario TOML with an [envelope] table (the slice, max_time, laws) and the usual
+    /// [game], [pursuer], [evader], [integrator], [limits] tables.
+    #[arg(long)]
+    scenario: PathBuf,
+    /// Output directory (created): envelope.csv, summary.json, envelope.svg.
+    #[arg(long)]
+    out: PathBuf,
+    /// Worker threads (default: all cores). The results do not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    }
+}
+
+/// Runs `dogfight envelope`.
+pub fn run(a: &EnvelopeArgs) -> Result<()> {
+    let job = read_job(&a.scenario).map_err(CliError::usage)?;
+    if a.threads == Some(0) {
+        return Err(CliError::usage("--threads: must be at least 1"));
+    }
+    if a.out.exists() && !a.out.is_dir() {
+        return Err(CliError::usage(format!(
+            "--out: '{}' exists and is not a directory",
+            a.out.display()
+        )));
+    }
+    for f in OUTPUTS {
+        if same_file(&a.out.join(f), &a.scenario) {
+            return Err(CliError::usage(format!(
+                "--out: writing {f} would overwrite the scenario '{}'",
+                a.scenario.display()
+            )));
+        }
+    }
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| CliError::Failure(anyhow::anyhow!("--out {}: {e}", a.out.display())))?;
+    let run = solve_job(&job, a.threads).map_err(|e| CliError::Failure(e.into()))?;
+    let (sol, ver) = (&run.solution, &run.verification);
+    let mut doc = summary(&job, sol, ver);
+    doc["timings"] = json!({
+        "threads": run.threads,
+        "value_seconds": sol.timings.value,
+        "evidence_seconds": sol.timings.evidence,
+        "comparison_seconds": sol.timings.comparison,
+        "verification_seconds": run.verify_seconds,
+    });
+    write_file("--out", &a.out.join(OUTPUTS[0]), |w| write_csv(w, sol))?;
+    write_file("--out", &a.out.join(OUTPUTS[1]), |w| {
+        serde_json::to_writer_pretty(&mut *w, &doc)?;
+        use std::io::Write;
+        w.write_all(b"\n").map_err(serde_json::Error::io)
+    })?;
+    let picture = svg(&job.problem, sol);
+    write_file("--out", &a.out.join(OUTPUTS[2]), |w| {
+        use std::io::Write;
+        w.write_all(picture.as_bytes())
+    })?;
+    let pct = |c: Class| 100.0 * sol.share(c);
+    println!(
+        "envelope: {} starts: captured {:.1} %, late {:.1} %, inside {:.1} %, not captured {:.1} %, undetermined {:.1} %; verified {}/{} landings, {}/{} cold solves; wrote {}",
+        sol.cells.len(),
+        pct(Class::Captured),
+        pct(Class::Late),
+        pct(Class::Inside),
+        pct(Class::NotCaptured),
+        pct(Class::Undetermined),
+        ver.landed_within_tol,
+        ver.checks.len(),
+        ver.cold_same,
+        ver.checks.len(),
+        a.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,684 @@
+//! `dogfight envelope`: the scenario's `[envelope]` table, parsed strictly, validated into a
+//! [`EnvelopeProblem`] before any work; the solution written as `envelope.csv`,
+//! `summary.json` and the picture `envelope.svg`.
+//!
+//! ```toml
+//! dt = 0.05                      # s between the plays' control updates (default 0.05)
+//! [game]                         # [pursuer], [evader], [integrator], [limits] as in other scenarios
+//! capture_radius = 5000.0
+//! [envelope]
+//! pursuer = { v = 1200.0, gamma = 0.0 }                         # at the origin, heading 0; ft/s, rad
+//! evader = { v = 1100.0, gamma = 0.0, chi = 3.14159, dz = 0.0 } # heading (rad), height above the pursuer (ft)
+//! x = { min = -40000.0, max = 40000.0, n = 101 }                # the evader's position, ft
+//! y = { min = -40000.0, max = 40000.0, n = 101 }
+//! max_time = 30.0                                               # s
+//! laws = ["pseudo", "pure-pursuit"]                             # played from every start
+//! play_optimal = true            # `optimal` in the evidence of play (default true)
+//! seed_stride = 10               # the cold-solved seed lattice (default 10)
+//! verify_samples = 20            # captured starts verified (default 20)
+//! verify_plays = true            # the verification's plays (default true)
+//! seed = 1971                    # of the verification's subsample
+//! ```
+//!
+//! The `[integrator]` tolerances are the plays'; the shooting solver keeps its own (rtol =
+//! atol = 1e-10). The `[limits]` apply to both. Unknown keys are errors, and so are the
+//! top-level keys of other commands (`terminal`, `duration`, `initial`, `strategy`,
+//! `max_time`: the envelope's is in its table).
+
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::Path;
+
+use dogfight_core::study::envelope::verify;
+use dogfight_core::study::envelope::{
+    Axis, Cell, Class, EnvelopeOptions, EnvelopeProblem, EnvelopeSolution, EvaderStart,
+    PursuerStart, Verification, LANDING_TOL, PLAY_TOL,
+};
+use dogfight_core::Error;
+use serde::Deserialize;
+use serde_json::{json, Value};
+
+use crate::plot::region::{render_chart_svg, Cells, Chart, Line, Mark};
+use crate::scenario::{Overrides, Scenario, ScenarioError};
+use crate::style;
+
+/// `[envelope]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvelopeSection {
+    /// The pursuer's start.
+    pub pursuer: PursuerSection,
+    /// The evader's start.
+    pub evader: EvaderSection,
+    /// The x axis.
+    pub x: AxisSection,
+    /// The y axis.
+    pub y: AxisSection,
+    /// Longest engagement, s.
+    pub max_time: f64,
+    /// The comparison laws (default pseudo, pure-pursuit).
+    pub laws: Option<Vec<String>>,
+    /// `optimal` in the evidence of play.
+    pub play_optimal: Option<bool>,
+    /// The seed lattice's stride.
+    pub seed_stride: Option<usize>,
+    /// Captured starts verified.
+    pub verify_samples: Option<usize>,
+    /// The verification's plays.
+    pub verify_plays: Option<bool>,
+    /// The subsample's seed.
+    pub seed: Option<u64>,
+}
+
+/// `pursuer = { v, gamma }`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PursuerSection {
+    /// ft/s.
+    pub v: f64,
+    /// rad.
+    pub gamma: f64,
+}
+
+/// `evader = { v, gamma, chi, dz }`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvaderSection {
+    /// ft/s.
+    pub v: f64,
+    /// rad.
+    pub gamma: f64,
+    /// rad.
+    pub chi: f64,
+    /// ft.
+    pub dz: f64,
+}
+
+/// `x = { min, max, n }`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxisSection {
+    /// ft.
+    pub min: f64,
+    /// ft.
+    pub max: f64,
+    /// Points.
+    pub n: usize,
+}
+
+/// A validated envelope job.
+#[derive(Debug, Clone)]
+pub struct EnvelopeJob {
+    /// The problem.
+    pub problem: EnvelopeProblem,
+    /// Whether the verification plays.
+    pub verify_plays: bool,
+    /// The scenario's name (for errors and the summary).
+    pub source: String,
+}
+
+/// Why an envelope scenario could not be used.
+fn invalid(path: &str, e: Error) -> ScenarioError {
+    ScenarioError::Invalid {
+        path: path.to_string(),
+        source: e,
+    }
+}
+
+/// Reads and validates an envelope scenario.
+pub fn read_job(path: &Path) -> Result<EnvelopeJob, ScenarioError> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+        path: name.clone(),
+        source,
+    })?;
+    job_from_toml(&text, &name)
+}
+
+/// Parses and validates envelope scenario text; `name` labels errors.
+pub fn job_from_toml(text: &str, name: &str) -> Result<EnvelopeJob, ScenarioError> {
+    let parse = |message: String| ScenarioError::Parse {
+        path: name.to_string(),
+        message: message.replace('\n', " ").trim().to_string(),
+    };
+    let mut table: toml::Table = toml::from_str(text).map_err(|e| parse(e.to_string()))?;
+    let section = table.remove("envelope").ok_or_else(|| {
+        invalid(
+            name,
+            Error::field("envelope", "the [envelope] table is missing"),
+        )
+    })?;
+    let section: EnvelopeSection = section
+        .try_into()
+        .map_err(|e: toml::de::Error| parse(format!("envelope: {e}")))?;
+    for key in ["terminal", "duration", "initial", "strategy", "max_time"] {
+        if table.contains_key(key) {
+            let hint = if key == "max_time" {
+                " (set envelope.max_time)"
+            } else {
+                ""
+            };
+            return Err(invalid(
+                name,
+                Error::field(key, format!("is not used by `envelope`{hint}")),
+            ));
+        }
+    }
+    let rest = toml::to_string(&table).map_err(|e| parse(e.to_string()))?;
+    let scenario = Scenario::from_toml(&rest, name)?;
+    if let Some(m) = &scenario.model {
+        if m != "standard" {
+            return Err(invalid(
+                name,
+                Error::field(
+                    "model",
+                    format!("an envelope is of the standard model, got '{m}'"),
+                ),
+            ));
+        }
+    }
+    let o = Overrides::default();
+    let params = scenario.params_with(&o);
+    let mut play = scenario.engage_options_with(&o);
+    let d = EnvelopeOptions::default();
+    play.dt = scenario.dt.unwrap_or(d.play.dt);
+    let mut shoot = d.shoot;
+    shoot.limits = play.limits;
+    let options = EnvelopeOptions {
+        shoot,
+        play,
+        laws: section.laws.clone().unwrap_or(d.laws),
+        play_optimal: section.play_optimal.unwrap_or(d.play_optimal),
+        seed_stride: section.seed_stride.unwrap_or(d.seed_stride),
+        verify_samples: section.verify_samples.unwrap_or(d.verify_samples),
+        seed: section.seed.unwrap_or(d.seed),
+    };
+    let axis = |a: AxisSection| Axis {
+        min: a.min,
+        max: a.max,
+        n: a.n,
+    };
+    let problem = EnvelopeProblem::new(
+        params,
+        PursuerStart {
+            v: section.pursuer.v,
+            gamma: section.pursuer.gamma,
+        },
+        EvaderStart {
+            v: section.evader.v,
+            gamma: section.evader.gamma,
+            chi: section.evader.chi,
+            dz: section.evader.dz,
+        },
+        axis(section.x),
+        axis(section.y),
+        section.max_time,
+        options,
+    )
+    .map_err(|e| invalid(name, e))?;
+    Ok(EnvelopeJob {
+        problem,
+        verify_plays: section.verify_plays.unwrap_or(true),
+        source: name.to_string(),
+    })
+}
+
+/// A solved job: the envelope, its verification, the threads and the verification's time.
+#[derive(Debug, Clone)]
+pub struct Solved {
+    /// The envelope.
+    pub solution: EnvelopeSolution,
+    /// Its verification.
+    pub verification: Verification,
+    /// Threads of the pool.
+    pub threads: usize,
+    /// Seconds of the verification (not part of the results).
+    pub verify_seconds: f64,
+}
+
+/// Solves and verifies `job` on a pool of `threads` (default: all cores); the results do
+/// not depend on it.
+pub fn solve_job(job: &EnvelopeJob, threads: Option<usize>) -> Result<Solved, PoolError> {
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        pool = pool.num_threads(n);
+    }
+    let pool = pool.build().map_err(|e| PoolError(e.to_string()))?;
+    Ok(pool.install(|| {
+        let solution = job.problem.solve();
+        let clock = std::time::Instant::now();
+        let verification = verify(&job.problem, &solution, job.verify_plays);
+        Solved {
+            solution,
+            verification,
+            threads: pool.current_num_threads(),
+            verify_seconds: clock.elapsed().as_secs_f64(),
+        }
+    }))
+}
+
+/// The thread pool could not be built.
+#[derive(Debug, thiserror::Error)]
+#[error("thread pool: {0}")]
+pub struct PoolError(pub String);
+
+fn num(v: Option<f64>) -> String {
+    v.map_or(String::new(), |v| format!("{v}"))
+}
+
+/// The CSV's header: `x, y, class, value, folds, s1..s7, method`, then `wave`, `reason`,
+/// `capturing_law`, each comparison law's capture time (`law_NAME`), `vectogram` and
+/// `vectogram_minus_value`.
+pub fn csv_header(s: &EnvelopeSolution) -> Vec<String> {
+    let mut h: Vec<String> = [
+        "x",
+        "y",
+        "class",
+        "value",
+        "folds",
+        "s1",
+        "s2",
+        "s3",
+        "s4",
+        "s5",
+        "s6",
+        "s7",
+        "method",
+        "wave",
+        "reason",
+        "capturing_law",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    h.extend(s.laws.iter().map(|l| format!("law_{l}")));
+    h.push("vectogram".into());
+    h.push("vectogram_minus_value".into());
+    h
+}
+
+fn csv_row(c: &Cell) -> Vec<String> {
+    let e = c.extremal;
+    let mut r = vec![
+        format!("{}", c.x),
+        format!("{}", c.y),
+        c.class.name().to_string(),
+        num(e.map(|e| e.value)),
+        e.map_or(String::new(), |e| e.folds.to_string()),
+    ];
+    for k in 0..7 {
+        r.push(num(e.map(|e| e.terminal[k])));
+    }
+    r.push(e.map_or(String::new(), |e| e.method.name().to_string()));
+    r.push(e.map_or(String::new(), |e| e.wave.to_string()));
+    r.push(c.reason.clone().unwrap_or_default());
+    r.push(
+        c.evidence
+            .as_ref()
+            .and_then(|v| v.capturing.as_ref())
+            .map_or(String::new(), |(l, _)| l.clone()),
+    );
+    r.extend(c.laws.iter().map(|t| num(*t)));
+    r.push(num(c.vectogram));
+    r.push(num(match (c.vectogram, c.value()) {
+        (Some(a), Some(b)) => Some(a - b),
+        _ => None,
+    }));
+    r
+}
+
+/// Writes `envelope.csv` (cells in order, x fastest).
+pub fn write_csv<W: Write>(w: W, s: &EnvelopeSolution) -> Result<(), csv::Error> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(csv_header(s))?;
+    for c in &s.cells {
+        out.write_record(csv_row(c))?;
+    }
+    out.flush()?;
+    Ok(())
+}
+
+/// `summary.json`: the problem, class shares and counts, methods, work, the verification;
+/// timings apart under `timings` (the only part that depends on the machine).
+pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Value {
+    let p = &job.problem;
+    let mut classes = BTreeMap::new();
+    for c in Class::ALL {
+        classes.insert(
+            c.name(),
+            json!({ "count": s.count(c), "share": s.share(c) }),
+        );
+    }
+    let mut methods = BTreeMap::new();
+    for m in dogfight_core::study::envelope::CellMethod::ALL {
+        methods.insert(m.name(), s.method_count(m));
+    }
+    let mut reasons: BTreeMap<String, usize> = BTreeMap::new();
+    for c in &s.cells {
+        if c.class == Class::Undetermined || c.class == Class::NotCaptured {
+            let key = format!("{}: {}", c.class.name(), c.reason.as_deref().unwrap_or(""));
+            *reasons.entry(key).or_default() += 1;
+        }
+    }
+    let value = |k: usize| s.cells[k].value().unwrap_or(f64::NAN);
+    let checks: Vec<Value> = v
+        .checks
+        .iter()
+        .map(|c| {
+            let t = value(c.cell);
+            json!({
+                "cell": c.cell, "x": s.cells[c.cell].x, "y": s.cells[c.cell].y,
+                "value": t, "landing": c.landing, "landed": c.landed,
+                "cold_same": c.cold_same, "cold_value": c.cold_value,
+                "optimal": c.optimal, "optimal_ok": c.optimal_ok(t),
+                "pseudo_pursuer": c.pseudo_pursuer, "pseudo_pursuer_ok": c.pseudo_pursuer_ok(t),
+                "pseudo_evader": c.pseudo_evader, "pseudo_evader_ok": c.pseudo_evader_ok(t),
+            })
+        })
+        .collect();
+    let o = p.options();
+    json!({
+        "scenario": job.source,
+        "grid": { "x": p.x(), "y": p.y(), "cells": p.cells() },
+        "pursuer": p.pursuer(), "evader": p.evader(),
+        "game": p.params(),
+        "max_time": p.max_time(),
+        "laws": s.laws, "evidence_laws": s.evidence_laws,
+        "seed_stride": o.seed_stride, "play_dt": o.play.dt,
+        "rule": s.rule,
+        "classes": classes,
+        "methods": methods,
+        "gaps": reasons,
+        "work": s.work,
+        "verification": {
+            "seed": v.seed, "samples": v.checks.len(),
+            "plays": job.verify_plays,
+            "landing_tol": LANDING_TOL, "play_tol": PLAY_TOL,
+            "max_landing": v.max_landing,
+            "landed_within_tol": v.landed_within_tol,
+            "cold_same": v.cold_same,
+            "optimal_ok": v.optimal_ok,
+            "pseudo_pursuer_ok": v.pseudo_pursuer_ok,
+            "pseudo_evader_ok": v.pseudo_evader_ok,
+            "checks": checks,
+        },
+    })
+}
+
+/// Value bins of the picture: (upper bound s, colour), light to dark.
+fn bins(max_time: f64) -> Vec<(f64, String)> {
+    const RAMP: [&str; 6] = [
+        "#fde0c5", "#facba6", "#f8b58b", "#f59e72", "#f2855d", "#ef6a4c",
+    ];
+    let step = max_time / RAMP.len() as f64;
+    RAMP.iter()
+        .enumerate()
+        .map(|(k, c)| (step * (k + 1) as f64, c.to_string()))
+        .collect()
+}
+
+/// Edges between captured and other cells, as line segments (NaN-separated) in ft.
+fn boundary(p: &EnvelopeProblem, captured: &dyn Fn(usize) -> bool) -> Vec<(f64, f64)> {
+    let (nx, ny) = (p.x().n, p.y().n);
+    let hx = if nx > 1 {
+        (p.x().max - p.x().min) / (nx - 1) as f64
+    } else {
+        1.0
+    };
+    let hy = if ny > 1 {
+        (p.y().max - p.y().min) / (ny - 1) as f64
+    } else {
+        1.0
+    };
+    let mut pts = Vec::new();
+    let gap = (f64::NAN, f64::NAN);
+    for j in 0..ny {
+        for i in 0..nx {
+            let k = j * nx + i;
+            let (x, y) = p.position(k);
+            if i + 1 < nx && captured(k) != captured(k + 1) {
+                pts.extend([
+                    (x + hx / 2.0, y - hy / 2.0),
+                    (x + hx / 2.0, y + hy / 2.0),
+                    gap,
+                ]);
+            }
+            if j + 1 < ny && captured(k) != captured(k + nx) {
+                pts.extend([
+                    (x - hx / 2.0, y + hy / 2.0),
+                    (x + hx / 2.0, y + hy / 2.0),
+                    gap,
+                ]);
+            }
+        }
+    }
+    pts
+}
+
+/// The picture: the Value in filled bands of max_time / 6 s, the capture boundary (Value
+/// at most max_time) and each comparison law's, the pursuer at its start with its heading
+/// and the capture sphere, the evader's heading; axes in ft.
+pub fn chart(p: &EnvelopeProblem, s: &EnvelopeSolution) -> Chart {
+    let (nx, ny) = (p.x().n, p.y().n);
+    let b = bins(p.max_time());
+    let codes: Vec<u8> = s
+        .cells
+        .iter()
+        .map(|c| match c.class {
+            Class::Captured => {
+                let t = c.value().unwrap_or(0.0);
+                b.iter().position(|(hi, _)| t <= *hi).unwrap_or(b.len() - 1) as u8
+            }
+            Class::Late => 10,
+            Class::Inside => 11,
+            Class::NotCaptured => 12,
+            Class::Undetermined => 13,
+        })
+        .collect();
+    let mut palette: Vec<(u8, String, String)> = b
+        .iter()
+        .enumerate()
+        .map(|(k, (hi, c))| {
+            let lo = if k == 0 { 0.0 } else { b[k - 1].0 };
+            (k as u8, c.clone(), format!("Value {lo:.1}-{hi:.1} s"))
+        })
+        .collect();
+    palette.extend([
+        (
+            10,
+            "#d9d9d9".to_string(),
+            format!("late: Value > {} s", p.max_time()),
+        ),
+        (
+            11,
+            "#555555".to_string(),
+            "inside the capture sphere".to_string(),
+        ),
+        (
+            12,
+            "#f4f7fb".to_string(),
+            "not captured (evidence by play)".to_string(),
+        ),
+        (
+            13,
+            "#c9a0dc".to_string(),
+            "undetermined (solver gap)".to_string(),
+        ),
+    ]);
+    let mut lines = vec![Line {
+        points: boundary(p, &|k| s.cells[k].class == Class::Captured),
+        color: "#222222".to_string(),
+        label: format!(
+            "capture boundary, optimal play (Value <= {} s)",
+            p.max_time()
+        ),
+        dashed: false,
+        width: 2.0,
+    }];
+    for (l, name) in s.laws.iter().enumerate() {
+        lines.push(Line {
+            points: boundary(p, &|k| {
+                s.cells[k].laws[l].is_some() && s.cells[k].class != Class::Inside
+            }),
+            color: style::run_colour(l).to_string(),
+            label: format!("capture boundary, {name} vs {name}"),
+            dashed: true,
+            width: 1.5,
+        });
+    }
+    // The capture sphere around the pursuer (its section at the evader's height).
+    let r = p.params().capture_radius;
+    let dz = p.evader().dz;
+    if r > dz.abs() {
+        let rr = (r * r - dz * dz).sqrt();
+        lines.push(Line {
+            points: (0..=72)
+                .map(|k| {
+                    let a = k as f64 * core::f64::consts::TAU / 72.0;
+                    (rr * a.cos(), rr * a.sin())
+                })
+                .collect(),
+            color: style::PURSUER.to_string(),
+            label: format!("capture sphere R = {r} ft"),
+            dashed: false,
+            width: 1.0,
+        });
+    }
+    // Headings: the pursuer's from the origin, the evader's from the slice's corner.
+    let span = (p.x().max - p.x().min).max(p.y().max - p.y().min).max(1.0);
+    let arrow = 0.08 * span;
+    lines.push(Line {
+        points: vec![(0.0, 0.0), (arrow, 0.0)],
+        color: style::PURSUER.to_string(),
+        label: format!("pursuer heading (V = {} ft/s)", p.pursuer().v),
+        dashed: false,
+        width: 3.0,
+    });
+    let chi = p.evader().chi;
+    let (ex, ey) = (
+        p.x().min + 0.12 * (p.x().max - p.x().min),
+        p.y().max - 0.12 * (p.y().max - p.y().min),
+    );
+    lines.push(Line {
+        points: vec![(ex, ey), (ex + arrow * chi.cos(), ey + arrow * chi.sin())],
+        color: style::EVADER.to_string(),
+        label: format!(
+            "evader heading chi = {:.1} deg (V = {} ft/s), every start",
+            chi.to_degrees(),
+            p.evader().v
+        ),
+        dashed: false,
+        width: 3.0,
+    });
+    let pad = |lo: f64, hi: f64, n: usize| {
+        let h = if n > 1 {
+            (hi - lo) / (n - 1) as f64 / 2.0
+        } else {
+            0.5 * r
+        };
+        (lo - h, hi + h)
+    };
+    let marks = vec![
+        Mark {
+            x: 0.0,
+            y: 0.0,
+            label: "pursuer".to_string(),
+            color: style::PURSUER.to_string(),
+        },
+        Mark {
+            x: ex,
+            y: ey,
+            label: "evader".to_string(),
+            color: style::EVADER.to_string(),
+        },
+    ];
+    let share = |c: Class| 100.0 * s.share(c);
+    Chart {
+        title: format!(
+            "Engagement envelope: Value of the standard model (pursuer {} ft/s, evader {} ft/s, dz {} ft)",
+            p.pursuer().v,
+            p.evader().v,
+            dz
+        ),
+        x_label: "evader x relative to the pursuer, ft (pursuer heading along +x)".to_string(),
+        y_label: "evader y relative to the pursuer, ft".to_string(),
+        x_range: pad(p.x().min, p.x().max, nx),
+        y_range: pad(p.y().min, p.y().max, ny),
+        cells: Some(Cells {
+            nx,
+            ny,
+            codes,
+            palette,
+        }),
+        lines,
+        marks,
+        notes: vec![
+            format!(
+                "{} x {} starts: captured {:.1} %, late {:.1} %, inside {:.1} %, not captured {:.1} %, undetermined {:.1} %.",
+                nx,
+                ny,
+                share(Class::Captured),
+                share(Class::Late),
+                share(Class::Inside),
+                share(Class::NotCaptured),
+                share(Class::Undetermined)
+            ),
+            "Value: T of the fold-free open-loop minimax extremal through the start (warm starts from solved neighbours, cold solves where continuation fails).".to_string(),
+            format!(
+                "Not captured: no extremal, and no pursuer law of {} captures within max_time against the evader's best of them.",
+                s.evidence_laws.join(", ")
+            ),
+        ],
+    }
+}
+
+/// The picture as SVG text.
+pub fn svg(p: &EnvelopeProblem, s: &EnvelopeSolution) -> String {
+    render_chart_svg(&chart(p, s))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"
+[pursuer]
+k_t = 20.0
+[envelope]
+pursuer = { v = 1000.0, gamma = 0.0 }
+evader = { v = 900.0, gamma = 0.0, chi = 2.5, dz = 500.0 }
+x = { min = 6000.0, max = 24000.0, n = 3 }
+y = { min = -9000.0, max = 9000.0, n = 3 }
+max_time = 20.0
+"#;
+
+    #[test]
+    fn the_table_is_parsed_with_the_scenario_s_aircraft() {
+        let j = job_from_toml(GOOD, "t.toml").unwrap();
+        assert_eq!(j.problem.params().pursuer.k_t, 20.0);
+        assert_eq!(j.problem.x().n, 3);
+        assert_eq!(j.problem.options().laws, ["pseudo", "pure-pursuit"]);
+        assert!(j.verify_plays);
+    }
+
+    #[test]
+    fn unknown_keys_and_bad_values_are_errors_naming_the_field() {
+        let err = |t: &str| job_from_toml(t, "t.toml").unwrap_err().to_string();
+        let e = err(&GOOD.replace("max_time = 20.0", "max_time = 20.0\nbogus = 1"));
+        assert!(e.contains("bogus"), "{e}");
+        let e = err(&GOOD.replace("dz = 500.0", "dz = 500.0, w = 1"));
+        assert!(e.contains("w"), "{e}");
+        let e = err(&GOOD.replace("n = 3 }\ny", "n = 0 }\ny"));
+        assert!(e.contains("envelope.x.n"), "{e}");
+        let e = err(&GOOD.replace("max_time = 20.0", "max_time = 20.0\nlaws = [\"nope\"]"));
+        assert!(e.contains("envelope.laws[0]"), "{e}");
+        let e = err(&format!("max_time = 3.0\n{GOOD}"));
+        assert!(e.contains("max_time: is not used"), "{e}");
+        let e = err(&format!("model = \"vectogram\"\n{GOOD}"));
+        assert!(e.contains("model"), "{e}");
+        let e = err("[game]\ng = 32.0\n");
+        assert!(e.contains("[envelope] table is missing"), "{e}");
+        let e = err(&GOOD.replace("[pursuer]\nk_t = 20.0", "[pursuer]\nk_tt = 20.0"));
+        assert!(e.contains("k_tt"), "{e}");
+    }
+}
