@@ -82,6 +82,8 @@ fn files_agree_and_do_not_depend_on_threads() {
     assert_eq!(v["cold_same"], 3);
     assert!(summary["timings"]["value_seconds"].as_f64().is_some());
     assert!(read(&one, "envelope.svg").contains("capture boundary"));
+    let png = std::fs::read(format!("{one}/envelope.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! `dogfight envelope --scenario FILE.toml --out DIR [--threads N]`: the standard model's
 //! Value over a slice of starts (`dogfight_core::study::envelope`), written as
-//! `DIR/envelope.csv`, `DIR/summary.json` and `DIR/envelope.svg` (`dogfight_io::envelope`).
+//! `DIR/envelope.csv`, `DIR/summary.json` and `DIR/envelope.svg` / `.png`
+//! (`dogfight_io::envelope`).
 
 use dogfight_core::study::envelope::Class;
 use dogfight_io::envelope::{read_job, solve_job, summary, svg, write_csv};
@@ -11,7 +12,12 @@ use crate::cmd::write_file;
 use crate::error::{CliError, Result};
 
 /// The files written into `--out`.
-pub const OUTPUTS: [&str; 3] = ["envelope.csv", "summary.json", "envelope.svg"];
+pub const OUTPUTS: [&str; 4] = [
+    "envelope.csv",
+    "summary.json",
+    "envelope.svg",
+    "envelope.png",
+];
 
 #[derive(clap::Args)]
 pub struct EnvelopeArgs {
@@ -19,7 +25,7 @@ pub struct EnvelopeArgs {
     /// [game], [pursuer], [evader], [integrator], [limits] tables.
     #[arg(long)]
     scenario: PathBuf,
-    /// Output directory (created): envelope.csv, summary.json, envelope.svg.
+    /// Output directory (created): envelope.csv, summary.json, envelope.svg and .png.
     #[arg(long)]
     out: PathBuf,
     /// Worker threads (default: all cores). The results do not depend on it.
@@ -77,6 +83,14 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
         use std::io::Write;
         w.write_all(picture.as_bytes())
     })?;
+    match dogfight_io::plot::render_png(&picture) {
+        Ok(png) => write_file("--out", &a.out.join(OUTPUTS[3]), |w| {
+            use std::io::Write;
+            w.write_all(&png)
+        })?,
+        Err(dogfight_io::plot::PlotError::PngUnsupported) => {}
+        Err(e) => return Err(CliError::Failure(anyhow::anyhow!("envelope.png: {e}"))),
+    }
     let pct = |c: Class| 100.0 * sol.share(c);
     println!(
         "envelope: {} starts: captured {:.1} %, late {:.1} %, inside {:.1} %, not captured {:.1} %, undetermined {:.1} %; verified {}/{} landings, {}/{} cold solves; wrote {}",
