@@ -520,7 +520,7 @@ pub fn chart(p: &EnvelopeProblem, s: &EnvelopeSolution) -> Chart {
             points: boundary(p, &|k| {
                 s.cells[k].laws[l].is_some() && s.cells[k].class != Class::Inside
             }),
-            color: style::run_colour(l).to_string(),
+            color: style::run_colour(l + 1).to_string(),
             label: format!("capture boundary, {name} vs {name}"),
             dashed: true,
             width: 1.5,
