@@ -124,14 +124,35 @@ fn parse_grid(spec: &str) -> Result<[Axis; 3]> {
             vt.min
         )));
     }
-    let cells = rho.n as u64 * vr.n as u64 * vt.n as u64;
-    if cells > 50_000_000 {
-        return Err(usage(format!(
-            "--grid: {cells} starts is more than 50,000,000"
-        )));
+    let cells = (rho.n as u64)
+        .checked_mul(vr.n as u64)
+        .and_then(|c| c.checked_mul(vt.n as u64));
+    match cells {
+        Some(c) if c <= MAX_CELLS => {}
+        _ => {
+            let shown = cells.map_or_else(
+                || format!("{} x {} x {}", rho.n, vr.n, vt.n),
+                |c| c.to_string(),
+            );
+            return Err(usage(format!(
+                "--grid: {shown} starts is more than {MAX_CELLS}; split the rho range over \
+                 several runs"
+            )));
+        }
     }
     Ok([rho, vr, vt])
 }
+
+/// The most starts of one `--grid` (each is held, with its roots, until the files are written).
+const MAX_CELLS: u64 = 2_000_000;
+/// `--dt` of the plays: its range, s.
+const DT_RANGE: (f64, f64) = (1e-3, 1.0);
+/// The most `--verify` starts per side and range.
+const MAX_VERIFY: usize = 100;
+/// The most starts verified by play in one run.
+const MAX_CHECKS: u64 = 2000;
+/// The most `--offsets`.
+const MAX_OFFSETS: usize = 10;
 
 /// The runs whose pseudo-law engagements are drawn in reduced coordinates (1-based).
 const OVERLAY_RUNS: [usize; 2] = [2, 3];
@@ -142,15 +163,43 @@ const LEVEL_SET_NODES: [usize; 3] = [41, 81, 41];
 pub fn run(a: CaptureRegionArgs) -> Result<()> {
     let f = forces(&a)?;
     let axes = parse_grid(&a.grid)?;
-    if !(a.dt.is_finite() && a.dt > 0.0) {
+    let (lo, hi) = DT_RANGE;
+    if !(a.dt.is_finite() && a.dt >= lo && a.dt <= hi) {
         return Err(usage(format!(
-            "--dt: must be a positive number, got {}",
-            a.dt
+            "--dt: must be between {lo} and {hi} s (the plays' control update interval), got {}",
+            dogfight_core::error::num(a.dt)
+        )));
+    }
+    if a.verify > MAX_VERIFY {
+        return Err(usage(format!(
+            "--verify: at most {MAX_VERIFY} starts per side and range, got {}",
+            a.verify
+        )));
+    }
+    if a.offsets.len() > MAX_OFFSETS {
+        return Err(usage(format!(
+            "--offsets: at most {MAX_OFFSETS} offsets, got {}",
+            a.offsets.len()
         )));
     }
     if a.offsets.iter().any(|o| !(o.is_finite() && *o > 0.0)) {
         return Err(usage("--offsets: every offset must be a positive number"));
     }
+    // Starts verified by play: up to this many per range, side and offset.
+    let checks = (axes[0].n as u64)
+        .saturating_mul(a.verify as u64)
+        .saturating_mul(a.offsets.len() as u64)
+        .saturating_mul(2);
+    if checks > MAX_CHECKS {
+        return Err(usage(format!(
+            "--verify: {} ranges x {} starts x {} offsets x 2 sides = {checks} verification \
+             starts, more than {MAX_CHECKS}; use fewer (--verify 0 skips the plays)",
+            axes[0].n,
+            a.verify,
+            a.offsets.len()
+        )));
+    }
+    crate::figures::prepare(&a.out)?;
     let p = KindParams::from_forces(a.radius, f[0], f[1]).map_err(usage)?;
     let region = capture_region::region(&RegionConfig {
         forces: f,

@@ -12,6 +12,7 @@ mod capture_region;
 mod cmd;
 mod error;
 mod figures;
+mod outputs;
 mod reproduce;
 mod solve_cmd;
 
@@ -55,6 +56,9 @@ enum Command {
     Sweep(cmd::sweep::SweepCommand),
 }
 
+/// The longest error line printed, in characters (longer messages are cut, saying so).
+const MAX_MESSAGE: usize = 300;
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
@@ -66,14 +70,18 @@ fn main() -> ExitCode {
             }
             let text = e.to_string();
             let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
-            eprintln!("{first}");
+            eprintln!("{}", dogfight_io::input::clip(first, MAX_MESSAGE));
             return ExitCode::from(2);
         }
     };
     match dispatch(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {}", e.to_string().replace('\n', " "));
+            // One line: input echoed in the message is cut, control characters escaped.
+            eprintln!(
+                "error: {}",
+                dogfight_io::input::clip(&e.to_string(), MAX_MESSAGE)
+            );
             ExitCode::from(e.exit_code())
         }
     }
@@ -82,10 +90,30 @@ fn main() -> ExitCode {
 /// Builds the command's job (all input validated) and runs it.
 fn dispatch(command: Command) -> Result<(), CliError> {
     match command {
-        Command::Backward(a) => cmd::backward::run(&a.job()?, &a.out).map(drop),
+        Command::Backward(a) => {
+            let job = a.job()?;
+            let inputs: Vec<_> = a
+                .scenario
+                .iter()
+                .map(|p| ("--scenario", p.as_path()))
+                .collect();
+            outputs::check(&inputs, &a.out.files())?;
+            cmd::backward::run(&job, &a.out).map(drop)
+        }
         Command::Runs(a) => cmd::runs::run(&a, &a.jobs()?),
-        Command::Simulate(a) => cmd::simulate::run(&a.job()?, &a.out, a.fallback_columns),
-        Command::Plot(a) => cmd::plot::run(&a.job()?),
+        Command::Simulate(a) => {
+            let job = a.job()?;
+            outputs::check(&[("--initial", a.initial.as_path())], &a.out.files())?;
+            cmd::simulate::run(&job, &a.out, a.fallback_columns)
+        }
+        Command::Plot(a) => {
+            let job = a.job()?;
+            outputs::check(
+                &[("FILE", job.file.as_path())],
+                &[("--out", job.out.as_path())],
+            )?;
+            cmd::plot::run(&job)
+        }
         Command::Sweep(c) => cmd::sweep::run(&c),
         Command::Reproduce(a) => Ok(reproduce::run(a)?),
         Command::CaptureRegion(a) => Ok(capture_region::run(a)?),

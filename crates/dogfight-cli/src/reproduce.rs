@@ -32,6 +32,11 @@ const OVERLAY_RUNS: [usize; 2] = [2, 3];
 /// Runs the reproduction.
 pub fn run(a: ReproduceArgs) -> Result<()> {
     a.acmi.options()?;
+    // The outputs, checked before the work (a directory, writable; the recording a file).
+    crate::figures::prepare(&a.out)?;
+    if let Some(p) = &a.acmi.acmi {
+        crate::outputs::writable("--acmi", p)?;
+    }
     let clock = Instant::now();
     let params = GameParams::default();
     let r = params.capture_radius;

@@ -66,7 +66,7 @@ pub(crate) fn finite(field: &str, value: f64) -> Result<f64, Error> {
     } else {
         Err(Error::field(
             field,
-            format!("must be a finite number, got {value}"),
+            format!("must be a finite number, got {}", num(value)),
         ))
     }
 }
@@ -79,7 +79,7 @@ pub(crate) fn positive(field: &str, value: f64) -> Result<f64, Error> {
     } else {
         Err(Error::field(
             field,
-            format!("must be positive, got {value}"),
+            format!("must be positive, got {}", num(value)),
         ))
     }
 }
@@ -92,7 +92,31 @@ pub(crate) fn non_negative(field: &str, value: f64) -> Result<f64, Error> {
     } else {
         Err(Error::field(
             field,
-            format!("must not be negative, got {value}"),
+            format!("must not be negative, got {}", num(value)),
+        ))
+    }
+}
+
+/// A number as messages print it: the shortest form that reads back to it, in exponent form
+/// when it is very large or very small (1e308, not a 309-digit integer).
+pub fn num(x: f64) -> String {
+    let a = x.abs();
+    if x.is_finite() && x != 0.0 && !(1e-4..1e15).contains(&a) {
+        format!("{x:e}")
+    } else {
+        x.to_string()
+    }
+}
+
+/// Checks that the finite `value` is at most `hi`; `what` gives the units and why the bound.
+pub(crate) fn at_most(field: &str, value: f64, hi: f64, what: &str) -> Result<f64, Error> {
+    finite(field, value)?;
+    if value <= hi {
+        Ok(value)
+    } else {
+        Err(Error::field(
+            field,
+            format!("must be at most {} {what}, got {}", num(hi), num(value)),
         ))
     }
 }

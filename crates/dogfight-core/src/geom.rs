@@ -14,6 +14,11 @@
 //! assert!((r[0]).abs() < 1e-15 && (r[1] - 1.0).abs() < 1e-15 && r[2] == 2.0);
 //! ```
 
+/// The largest admissible |coordinate| of a position, ft (about 190,000 miles): far beyond
+/// any engagement, and small enough that ranges, their squares and the products the models
+/// and the quartic (6-95) form stay finite.
+pub const MAX_POSITION: f64 = 1e9;
+
 /// a . b.
 #[inline]
 pub fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {

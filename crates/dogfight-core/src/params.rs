@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{non_negative, positive, Error};
+use crate::error::{at_most, non_negative, positive, Error};
 use crate::Player;
 
 /// Standard gravity in ft/s^2. The thesis does not print g; this is the value we use.
@@ -56,6 +56,11 @@ impl Aircraft {
         self.k_d * v * v * self.cl_max
     }
 
+    /// The largest admissible k_T (ft/s^2), k_D (1/ft), k_0, k_I, C_Lmax and F (ft/s^2): far
+    /// beyond any aircraft (Appendix C: 13.416, 0.0002, 0.04, 0.2, 0.75), and small enough
+    /// that the products the models form stay finite.
+    pub const BOUNDS: [f64; 6] = [1000.0, 1.0, 10.0, 100.0, 10.0, 1e5];
+
     /// Checks every constant; `prefix` names the aircraft in the error (`pursuer`/`evader`).
     pub fn validate(&self, prefix: &str) -> Result<(), Error> {
         let f = |name: &str| format!("{prefix}.{name}");
@@ -66,6 +71,22 @@ impl Aircraft {
         positive(&f("cl_max"), self.cl_max)?;
         if let Some(force) = self.force {
             positive(&f("force"), force)?;
+        }
+        // Beyond these the models mean nothing (and speeds, ranges and invariants overflow):
+        // [`Aircraft::BOUNDS`].
+        let [kt, kd, k0, ki, cl, force] = Aircraft::BOUNDS;
+        at_most(
+            &f("k_t"),
+            self.k_t,
+            kt,
+            "ft/s^2 (specific thrust of about 30 g)",
+        )?;
+        at_most(&f("k_d"), self.k_d, kd, "1/ft")?;
+        at_most(&f("k_0"), self.k_0, k0, "(zero-lift drag coefficient)")?;
+        at_most(&f("k_i"), self.k_i, ki, "(induced drag factor)")?;
+        at_most(&f("cl_max"), self.cl_max, cl, "(lift coefficient)")?;
+        if let Some(v) = self.force {
+            at_most(&f("force"), v, force, "ft/s^2 (about 3000 g)")?;
         }
         Ok(())
     }
@@ -105,10 +126,22 @@ impl GameParams {
         }
     }
 
+    /// The largest admissible g, ft/s^2.
+    pub const MAX_G: f64 = 1000.0;
+    /// The largest admissible capture radius, ft (a tenth of [`crate::geom::MAX_POSITION`]).
+    pub const MAX_CAPTURE_RADIUS: f64 = 1e8;
+
     /// Checks every field.
     pub fn validate(&self) -> Result<(), Error> {
         non_negative("g", self.g)?;
         positive("capture_radius", self.capture_radius)?;
+        at_most("g", self.g, Self::MAX_G, "ft/s^2 (about 30 Earth g)")?;
+        at_most(
+            "capture_radius",
+            self.capture_radius,
+            Self::MAX_CAPTURE_RADIUS,
+            "ft",
+        )?;
         self.pursuer.validate("pursuer")?;
         self.evader.validate("evader")?;
         Ok(())

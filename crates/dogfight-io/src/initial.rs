@@ -33,9 +33,11 @@ pub struct Initial {
 /// Reads `path` (JSON if it ends in `.json` or starts with `{`, else TOML).
 pub fn read_initial(path: &Path) -> Result<Initial, ScenarioError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-        path: name.clone(),
-        source,
+    let text = crate::input::read_text(path, crate::input::MAX_INPUT_BYTES).map_err(|source| {
+        ScenarioError::Io {
+            path: name.clone(),
+            source,
+        }
     })?;
     let is_json =
         path.extension().is_some_and(|e| e == "json") || text.trim_start().starts_with('{');
@@ -99,9 +101,18 @@ fn from_backward_json(v: &Value) -> Result<Initial, Error> {
             chi: get("chi")?,
         };
     }
-    let model = match v.get("model").and_then(Value::as_str) {
-        Some(m) => Some(m.parse()?),
-        None => None,
+    let model = match v.get("model") {
+        Some(Value::String(m)) => Some(m.parse()?),
+        None | Some(Value::Null) => None,
+        Some(other) => {
+            return Err(Error::field(
+                "model",
+                format!(
+                    "must be a model name (standard, zero-g or vectogram), got {}",
+                    crate::input::clip(&other.to_string(), 60)
+                ),
+            ))
+        }
     };
     let terminal = match v.get("terminal") {
         Some(Value::Array(a)) => {
@@ -115,11 +126,20 @@ fn from_backward_json(v: &Value) -> Result<Initial, Error> {
                 .map_err(|_| Error::field("terminal", "needs seven numbers S1..S7"))?;
             Some(TerminalParams::new(s))
         }
-        _ => None,
+        None | Some(Value::Null) => None,
+        Some(other) => {
+            return Err(Error::field(
+                "terminal",
+                format!(
+                    "must be the seven numbers S1..S7, got {}",
+                    crate::input::clip(&other.to_string(), 60)
+                ),
+            ))
+        }
     };
     let duration = match v.get("duration") {
+        None | Some(Value::Null) => None,
         Some(d) => Some(number(d, "duration")?),
-        None => None,
     };
     Ok(Initial {
         flights,
@@ -205,6 +225,7 @@ impl Initial {
     /// and the backward run an `open-loop` law replays.
     pub fn resolve_engage(&self, o: &Overrides) -> Result<EngageJob, Error> {
         let s = &self.scenario;
+        s.check()?;
         let params = s.params_with(o);
         params.validate()?;
         let model: ModelKind = match &o.model {
@@ -263,6 +284,7 @@ impl Initial {
                 format!("solve is for the standard model, the file names {m}"),
             ));
         }
+        self.scenario.check()?;
         let params = self.scenario.params_with(o);
         params.validate()?;
         if let Some(t) = o.max_time.filter(|t| !(t.is_finite() && *t > 0.0)) {

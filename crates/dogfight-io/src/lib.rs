@@ -5,6 +5,7 @@
 
 pub mod acmi;
 pub mod initial;
+pub mod input;
 pub mod markup;
 pub mod output;
 pub mod plot;

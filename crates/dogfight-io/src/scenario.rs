@@ -460,10 +460,13 @@ impl Scenario {
     /// Reads and parses a file.
     pub fn from_file(path: &Path) -> Result<Scenario, ScenarioError> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-            path: name.clone(),
-            source,
-        })?;
+        let text =
+            crate::input::read_text(path, crate::input::MAX_INPUT_BYTES).map_err(|source| {
+                ScenarioError::Io {
+                    path: name.clone(),
+                    source,
+                }
+            })?;
         Scenario::from_toml(&text, &name)
     }
 
@@ -493,6 +496,7 @@ impl Scenario {
     }
 
     fn validate_backward(&self, o: &Overrides) -> Result<BackwardJob, Error> {
+        self.check()?;
         let model: ModelKind = match o.model.as_ref().or(self.model.as_ref()) {
             Some(m) => m.parse()?,
             None => {
@@ -525,6 +529,27 @@ impl Scenario {
         options.ode.validate()?;
         options.limits.validate()?;
         if let Some(dt) = o.sample_dt {
+            use dogfight_core::error::num;
+            use dogfight_core::solve::limits::MAX_SAMPLES;
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(Error::field(
+                    "--sample-dt",
+                    format!("must be a positive number of seconds, got {}", num(dt)),
+                ));
+            }
+            let n = duration / dt;
+            if n > MAX_SAMPLES {
+                return Err(Error::field(
+                    "--sample-dt",
+                    format!(
+                        "duration / sample-dt = {} s / {} s = {} samples, more than \
+                         {MAX_SAMPLES:e}; use a larger --sample-dt or a shorter --duration",
+                        num(duration),
+                        num(dt),
+                        num(n.ceil())
+                    ),
+                ));
+            }
             options.record = Record::Every(dt);
         }
         options.through_capture_sphere |= o.through_capture_sphere;
@@ -536,6 +561,32 @@ impl Scenario {
             options,
             acmi: None,
         })
+    }
+
+    /// Checks what the file says in its own terms, before it is merged with the flags and
+    /// converted: `limits.max_abs_gamma_deg` in degrees, the `[integrator]` tolerances in the
+    /// ranges where they mean something, and `[initial]` (finite numbers, positions within
+    /// [`dogfight_core::geom::MAX_POSITION`], positive speeds, |gamma| below 90 degrees)
+    /// whichever command reads the file.
+    pub fn check(&self) -> Result<(), Error> {
+        if let Some(g) = self.limits.as_ref().and_then(|l| l.max_abs_gamma_deg) {
+            if !(g.is_finite() && g > 0.0 && g < 90.0) {
+                return Err(Error::field(
+                    "limits.max_abs_gamma_deg",
+                    format!(
+                        "must be between 0 and 90 degrees (exclusive), got {} degrees",
+                        dogfight_core::error::num(g)
+                    ),
+                ));
+            }
+        }
+        dogfight_core::solve::limits::check_tolerances(&self.backward_options().ode)?;
+        if let Some(init) = &self.initial {
+            for (who, f) in [("pursuer", &init.pursuer), ("evader", &init.evader)] {
+                check_flight_section(who, f)?;
+            }
+        }
+        Ok(())
     }
 
     /// The game constants with `--clmax` for both aircraft (not yet validated).
@@ -601,6 +652,46 @@ impl Scenario {
     }
 }
 
+/// `[initial.WHO]` checked key by key (ft, ft/s, radians).
+fn check_flight_section(who: &str, f: &FlightSection) -> Result<(), Error> {
+    use dogfight_core::error::num;
+    let max = dogfight_core::geom::MAX_POSITION;
+    for (k, v) in [("x", f.x), ("y", f.y), ("z", f.z)] {
+        if !(v.is_finite() && v.abs() <= max) {
+            return Err(Error::field(
+                format!("initial.{who}.{k}"),
+                format!(
+                    "must be a number of ft within +-{}, got {}",
+                    num(max),
+                    num(v)
+                ),
+            ));
+        }
+    }
+    if !(f.v.is_finite() && f.v > 0.0) {
+        return Err(Error::field(
+            format!("initial.{who}.v"),
+            format!("must be a positive speed in ft/s, got {}", num(f.v)),
+        ));
+    }
+    if !(f.gamma.is_finite() && f.gamma.abs() < std::f64::consts::FRAC_PI_2) {
+        return Err(Error::field(
+            format!("initial.{who}.gamma"),
+            format!(
+                "must be below 90 degrees in magnitude (radians, |gamma| < 1.5708), got {}",
+                num(f.gamma)
+            ),
+        ));
+    }
+    if !f.chi.is_finite() {
+        return Err(Error::field(
+            format!("initial.{who}.chi"),
+            format!("must be a finite number of radians, got {}", num(f.chi)),
+        ));
+    }
+    Ok(())
+}
+
 fn apply_aircraft(a: &mut Aircraft, s: Option<&AircraftSection>) {
     if let Some(s) = s {
         a.k_t = s.k_t.unwrap_or(a.k_t);
@@ -614,11 +705,14 @@ fn apply_aircraft(a: &mut Aircraft, s: Option<&AircraftSection>) {
 
 /// Folds a multi-line message (toml's errors quote the offending line) onto one line.
 fn one_line(s: &str) -> String {
-    s.lines()
+    let s = s
+        .lines()
         .map(str::trim)
         .filter(|l| !l.is_empty() && *l != "|")
         .collect::<Vec<_>>()
-        .join(" ")
+        .join(" ");
+    // toml quotes the offending line: cut it (a 50 MB string is not echoed).
+    crate::input::clip(&s, 200)
 }
 
 #[cfg(test)]

@@ -30,7 +30,7 @@ pub struct BackwardArgs {
     clmax: Option<f64>,
     /// Scenario TOML; the flags above override it.
     #[arg(long)]
-    scenario: Option<PathBuf>,
+    pub scenario: Option<PathBuf>,
     /// Record the CSV every DT seconds (dense output) instead of at every integrator step.
     #[arg(long, value_name = "DT", allow_hyphen_values = true)]
     sample_dt: Option<f64>,

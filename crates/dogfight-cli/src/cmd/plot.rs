@@ -74,7 +74,7 @@ pub fn run(job: &PlotJob) -> Result<()> {
             Err(e) => Err(e).with_context(|| format!("--out {}", out.display()))?,
         },
     };
-    std::fs::write(out, bytes).with_context(|| format!("--out {}", out.display()))?;
+    crate::cmd::write_file("--out", out, |w| std::io::Write::write_all(w, &bytes))?;
     println!("wrote {}", out.display());
     Ok(())
 }

@@ -19,7 +19,7 @@ pub struct SimulateArgs {
     /// The JSON of `dogfight backward --json` (its "start" is used), or a scenario TOML with
     /// [initial.pursuer] and [initial.evader].
     #[arg(long)]
-    initial: PathBuf,
+    pub initial: PathBuf,
     #[arg(long, help = laws_help("The pursuer's law"), long_help = laws_long_help("The pursuer's law"))]
     pursuer: Option<String>,
     #[arg(long, help = laws_help("The evader's law"), long_help = laws_long_help("The evader's law"))]
@@ -94,7 +94,11 @@ fn fly<const N: usize, M: Laws<N>>(
     }
     let mut evader = laws.pop().expect("two laws");
     let mut pursuer = laws.pop().expect("two laws");
-    let sol = engage::simulate(&problem, pursuer.as_mut(), evader.as_mut());
+    // Keep the updates only for the outputs that draw the path.
+    let sol = match out.csv.is_some() || out.acmi.acmi.is_some() {
+        true => engage::simulate(&problem, pursuer.as_mut(), evader.as_mut()),
+        false => engage::simulate_summary(&problem, pursuer.as_mut(), evader.as_mut()),
+    };
     write(problem.model(), job, &sol, out, fallbacks)
 }
 

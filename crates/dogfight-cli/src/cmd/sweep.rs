@@ -12,6 +12,7 @@ use dogfight_core::sweep::{self, BackwardSummary, Draw};
 use dogfight_core::{with_model, Flight};
 use dogfight_io::sweep::{
     design, fill, law_pairs, pair_stats, summary_table, EngageStarts, FileStart, Journal,
+    SweepError,
 };
 use dogfight_io::table::{self, BackwardSweepRow};
 use dogfight_io::{Overrides, SweepJob};
@@ -55,9 +56,9 @@ pub struct Common {
     /// C_Lmax of both aircraft (default 0.75).
     #[arg(long, allow_hyphen_values = true)]
     clmax: Option<f64>,
-    /// standard, zero-g or vectogram.
-    #[arg(long, default_value = "standard")]
-    model: String,
+    /// standard, zero-g or vectogram (default: the scenario's, else standard).
+    #[arg(long)]
+    model: Option<String>,
     /// Worker threads (default: all cores). The rows do not depend on it.
     #[arg(long)]
     threads: Option<usize>,
@@ -76,9 +77,9 @@ pub struct BackwardSweepArgs {
     /// Grid over the ranges: s1=4,s4=11 (parameters not named sit mid-range).
     #[arg(long, value_name = "SPEC")]
     grid: Option<String>,
-    /// Seconds of backward integration.
-    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
-    duration: f64,
+    /// Seconds of backward integration (default: the scenario's duration, else 10).
+    #[arg(long, allow_hyphen_values = true)]
+    duration: Option<f64>,
 }
 
 #[derive(clap::Args)]
@@ -122,7 +123,7 @@ impl Common {
     /// The flags, and the scenario file, validated.
     fn job(&self, o: Overrides) -> Result<SweepJob> {
         let o = Overrides {
-            model: Some(self.model.clone()),
+            model: self.model.clone(),
             clmax: self.clmax,
             ranges: self.ranges.clone(),
             shard: self.shard.clone(),
@@ -135,13 +136,35 @@ impl Common {
         };
         SweepJob::resolve(self.scenario.as_deref(), &o).map_err(CliError::usage)
     }
+
+    /// Checks before any work that no output (the rows, the sidecar, the Parquet file) is an
+    /// input (`--scenario`, `--ranges`, `from`), and that each can be written.
+    fn check_files(&self, job: &SweepJob, from: Option<&Path>) -> Result<()> {
+        let mut inputs: Vec<(&str, &Path)> = Vec::new();
+        if let Some(p) = &self.scenario {
+            inputs.push(("--scenario", p));
+        }
+        if let Some(p) = &self.ranges {
+            inputs.push(("--ranges", p));
+        }
+        if let Some(p) = from {
+            inputs.push(("--from", p));
+        }
+        let meta = dogfight_io::sweep::meta_path(&job.output.journal);
+        let mut outputs: Vec<(&str, &Path)> = vec![("--out", &job.output.journal)];
+        outputs.push(("--out (its sidecar)", &meta));
+        if let Some(p) = &job.output.parquet {
+            outputs.push(("--out", p));
+        }
+        crate::outputs::check(&inputs, &outputs)
+    }
 }
 
 /// The one sweep skeleton: the output, header and identity (with the sweep's `command` and
 /// `extra` settings, checked on `--resume`), the journal, its remaining rows of `0..len`
 /// (`row(i)`, on the plan's threads, in index order), the report (`done(journal, rows of
 /// this shard, rows computed by this run)`) and the Parquet conversion.
-fn run_sweep<R: Serialize + Default>(
+fn run_sweep<R: Serialize + Default + serde::de::DeserializeOwned>(
     job: &SweepJob,
     command: &str,
     extra: Value,
@@ -159,16 +182,33 @@ fn run_sweep<R: Serialize + Default>(
     let identity = job.identity(command, &header, extra);
     let rows = job.shard.rows(len);
     let path = &output.journal;
-    let mut journal = Journal::open(path, &header, identity, rows.clone(), job.resume)
-        .map_err(CliError::usage)?;
+    // A row on --resume is valid when it reads back as R and writes back to its own bytes.
+    let valid = |line: &str| {
+        let text = format!("{header}\n{line}\n");
+        let mut rd = csv::Reader::from_reader(text.as_bytes());
+        let back: Option<R> = rd.deserialize().next().and_then(|r| r.ok());
+        back.is_some_and(|r| table::line(&r) == line)
+    };
+    let mut journal =
+        Journal::open_checked(path, &header, identity, rows.clone(), job.resume, &valid)
+            .map_err(running)?;
     let fresh = rows.end - journal.remaining().start;
     fill_with_progress(&mut journal, job.threads, |i| table::line(&row(i)))?;
-    journal.finish().map_err(CliError::usage)?;
+    journal.finish().map_err(running)?;
     done(path, rows, fresh)?;
-    if let Some(p) = output.finish().map_err(anyhow::Error::from)? {
+    if let Some(p) = output.finish().map_err(running)? {
         eprintln!("converted to {}", p.display());
     }
     Ok(())
+}
+
+/// A sweep file's error: bad input (exit 2) where the file is not this sweep's, a failure
+/// while running (exit 1) where it cannot be read or written (a full disk).
+fn running(e: SweepError) -> CliError {
+    match e {
+        SweepError::Io { .. } => CliError::Failure(e.into()),
+        other => CliError::usage(other),
+    }
 }
 
 /// Fills the journal with a progress bar on a terminal, quiet otherwise.
@@ -188,8 +228,9 @@ where
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} rows  {rate}  ETA {eta}");
     bar.set_style(style.expect("template").with_key("rate", rate));
     // Chunks of about 0.05-0.2 s of work: little is lost to an interruption.
-    let chunk = 64 * threads as u64;
-    fill(journal, threads, chunk, row, |n| bar.inc(n)).map_err(anyhow::Error::from)?;
+    // (threads is at most dogfight_io::sweep::MAX_THREADS: no overflow.)
+    let chunk = 64u64.saturating_mul(threads as u64);
+    fill(journal, threads, chunk, row, |n| bar.inc(n)).map_err(running)?;
     bar.finish_and_clear();
     Ok(())
 }
@@ -212,21 +253,23 @@ fn summarise(job: &SweepJob, draw: Draw, duration: f64) -> BackwardSummary {
 
 fn backward(a: &BackwardSweepArgs) -> Result<()> {
     let job = &a.common.job(Overrides::default())?;
-    if !(a.duration.is_finite() && a.duration > 0.0) {
+    a.common.check_files(job, None)?;
+    let duration = a.duration.or(job.duration).unwrap_or(10.0);
+    if !(duration.is_finite() && duration > 0.0) {
         return Err(CliError::usage(format!(
             "--duration: must be a positive number of seconds, got {}",
-            a.duration
+            dogfight_core::error::num(duration)
         )));
     }
     let d = design(a.grid.as_deref(), job.random, job.seed).map_err(CliError::usage)?;
     let r = job.params.capture_radius;
-    let extra = json!({ "grid": a.grid, "duration": a.duration });
+    let extra = json!({ "grid": a.grid, "duration": duration });
     run_sweep(
         job,
         "sweep backward",
         extra,
         d.len(),
-        |i| BackwardSweepRow::new(i, &summarise(job, d.draw(&job.ranges, i, r), a.duration)),
+        |i| BackwardSweepRow::new(i, &summarise(job, d.draw(&job.ranges, i, r), duration)),
         |journal, rows, fresh| {
             eprintln!(
                 "wrote rows {}..{} of {} ({fresh} this run) to {}",
@@ -247,6 +290,13 @@ fn engage(a: &EngageSweepArgs) -> Result<()> {
         ..Overrides::default()
     };
     let job = &a.common.job(o)?;
+    a.common.check_files(job, a.from.as_deref())?;
+    if job.duration.is_some() {
+        return Err(CliError::usage(
+            "duration: sweep engage does not use the scenario's duration (the starts' backward \
+             durations are --durations MIN:MAX); remove it",
+        ));
+    }
     let pairs = law_pairs(&a.pursuer, &a.evader, job.model).map_err(CliError::usage)?;
     let starts = EngageStarts::resolve(a.from.as_deref(), job.random, job.seed, &a.durations)
         .map_err(CliError::usage)?;
@@ -299,5 +349,6 @@ fn play<const N: usize, M: Laws<N>>(
         .map_err(|_| "invalid_start".to_string())?;
     let mut p = M::law(names[0], "pursuer").map_err(|e| e.to_string())?;
     let mut e = M::law(names[1], "evader").map_err(|e| e.to_string())?;
-    Ok(engage::simulate(&problem, p.as_mut(), e.as_mut()))
+    // A row needs no path: constant memory whatever max_time / dt.
+    Ok(engage::simulate_summary(&problem, p.as_mut(), e.as_mut()))
 }

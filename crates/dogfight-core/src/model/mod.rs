@@ -272,7 +272,19 @@ pub(crate) fn check_flight(
 ) -> Result<(), crate::Error> {
     use crate::error::{finite, positive};
     for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-        finite(&format!("{prefix}.{axis}"), flight.pos[i])?;
+        let field = format!("{prefix}.{axis}");
+        finite(&field, flight.pos[i])?;
+        if flight.pos[i].abs() > crate::geom::MAX_POSITION {
+            return Err(crate::Error::field(
+                field,
+                format!(
+                    "|{axis}| must be at most {} ft (ranges and their squares must stay finite), \
+                     got {} ft",
+                    crate::error::num(crate::geom::MAX_POSITION),
+                    crate::error::num(flight.pos[i])
+                ),
+            ));
+        }
     }
     if need_speed {
         positive(&format!("{prefix}.speed"), flight.speed)?;

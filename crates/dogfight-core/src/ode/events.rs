@@ -250,7 +250,21 @@ pub fn integrate<S: OdeState, F: OdeSystem<S>>(
     events: &mut [&mut dyn EventFn<S>],
     on_step: &mut dyn FnMut(&mut StepView<'_, S, F>),
 ) -> Result<Outcome<S>, OdeError> {
-    let mut solver = Dop853::new(sys, t0, y0, t_end, opts)?;
+    integrate_counted(sys, t0, y0, t_end, opts, events, on_step).map_err(|(e, _)| e)
+}
+
+/// [`integrate`], with the work counters of a failed integration beside its error (the
+/// steps and evaluations spent before the integrator gave up).
+pub fn integrate_counted<S: OdeState, F: OdeSystem<S>>(
+    sys: &mut F,
+    t0: f64,
+    y0: S,
+    t_end: f64,
+    opts: &Options,
+    events: &mut [&mut dyn EventFn<S>],
+    on_step: &mut dyn FnMut(&mut StepView<'_, S, F>),
+) -> Result<Outcome<S>, (OdeError, Stats)> {
+    let mut solver = Dop853::new(sys, t0, y0, t_end, opts).map_err(|e| (e, Stats::default()))?;
     let mut stack = [EvState::default(); STACK_EVENTS];
     let mut heap;
     let states: &mut [EvState] = if events.len() <= STACK_EVENTS {
@@ -276,7 +290,9 @@ pub fn integrate<S: OdeState, F: OdeSystem<S>>(
                 stats: solver.stats(),
             });
         }
-        solver.step(sys)?;
+        if let Err(e) = solver.step(sys) {
+            return Err((e, solver.stats()));
+        }
         let (t_a, t_b) = (solver.t_prev(), solver.t());
         let mut best: Option<(usize, f64, S)> = None;
         for (index, (ev, st)) in events.iter_mut().zip(states.iter_mut()).enumerate() {

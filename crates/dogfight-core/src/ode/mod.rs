@@ -11,7 +11,9 @@ mod events;
 mod options;
 
 pub use dop853::{Dop853, StepStatus};
-pub use events::{integrate, locate_root, Crossing, EventFn, Outcome, StepView, StopReason};
+pub use events::{
+    integrate, integrate_counted, locate_root, Crossing, EventFn, Outcome, StepView, StopReason,
+};
 pub use options::{OdeError, Options, Stats};
 
 /// A fixed-size state vector: flat `[f64; N]` or nested `[[f64; N]; M]` (viewed flat).

@@ -19,7 +19,7 @@ use crate::game::TerminalState;
 use crate::model::{Control, Model};
 use crate::ode::{self, OdeError, OdeSystem, StepView};
 pub use crate::solve::limits::Limits;
-use crate::solve::limits::{capture_margin, domain_margins, LIMIT_FIELDS};
+use crate::solve::limits::{capture_margin, domain_margins, LIMIT_FIELDS, MAX_SAMPLES};
 use crate::solve::segments::{self, AtCap, Branched, End, Watches};
 use crate::Player;
 
@@ -213,9 +213,24 @@ impl<M: Model<N>, const N: usize> BackwardProblem<M, N> {
     ) -> Result<Self, Error> {
         positive("duration", duration)?;
         options.ode.validate()?;
+        crate::solve::limits::check_tolerances(&options.ode)?;
         options.limits.validate()?;
         if let Record::Every(dt) = options.record {
-            positive("record.every", dt)?;
+            positive("sample_dt", dt)?;
+            let n = duration / dt;
+            if n > MAX_SAMPLES {
+                use crate::error::num;
+                return Err(Error::field(
+                    "sample_dt",
+                    format!(
+                        "duration / sample_dt = {} s / {} s = {} samples, more than \
+                         {MAX_SAMPLES:e}; use a larger sample_dt or a shorter duration",
+                        num(duration),
+                        num(dt),
+                        num(n.ceil())
+                    ),
+                ));
+            }
         }
         let mut y0 = [[0.0; N]; 4];
         for who in Player::BOTH {

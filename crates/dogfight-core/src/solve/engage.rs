@@ -55,12 +55,41 @@ impl Default for EngageOptions {
     }
 }
 
+/// The most control updates one engagement may take, `max_time / dt`: a bound on its work
+/// and on the updates it keeps, checked by [`EngageOptions::validate`] before any work.
+pub const MAX_UPDATES: f64 = 1e6;
+
 impl EngageOptions {
-    /// Checks every field.
+    /// Checks every field: `dt` and `max_time` positive, `dt` at most `max_time`, at most
+    /// [`MAX_UPDATES`] updates.
     pub fn validate(&self) -> Result<(), Error> {
         positive("dt", self.dt)?;
         positive("max_time", self.max_time)?;
+        if self.dt > self.max_time {
+            return Err(Error::field(
+                "dt",
+                format!(
+                    "{} s is longer than max_time = {} s (the controls would never be updated)",
+                    crate::error::num(self.dt),
+                    crate::error::num(self.max_time)
+                ),
+            ));
+        }
+        let n = self.max_time / self.dt;
+        if n > MAX_UPDATES {
+            return Err(Error::field(
+                "dt",
+                format!(
+                    "max_time / dt = {} s / {} s = {} control updates, more than {MAX_UPDATES:e}; \
+                     use a larger dt or a shorter max_time",
+                    crate::error::num(self.max_time),
+                    crate::error::num(self.dt),
+                    crate::error::num(n.ceil()),
+                ),
+            ));
+        }
         self.ode.validate()?;
+        crate::solve::limits::check_tolerances(&self.ode)?;
         self.limits.validate()
     }
 }
@@ -143,15 +172,17 @@ pub struct Fallbacks {
 }
 
 impl<const N: usize> EngageSolution<N> {
-    /// Appends an update, counting the laws' fallbacks.
-    fn record(&mut self, u: Update<N>) {
+    /// Counts the laws' fallbacks at an update, and keeps the update if `keep`.
+    fn record(&mut self, u: Update<N>, keep: bool) {
         for (f, d) in self.fallbacks.iter_mut().zip(&u.diagnostics) {
             if d.fallback {
                 f.updates += 1;
                 f.first.get_or_insert(u.t);
             }
         }
-        self.updates.push(u);
+        if keep {
+            self.updates.push(u);
+        }
     }
 }
 
@@ -319,11 +350,31 @@ impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, M> {
     }
 }
 
-/// Flies the engagement with `pursuer` and `evader` laws.
+/// Flies the engagement with `pursuer` and `evader` laws, keeping every update.
 pub fn simulate<M: Model<N>, const N: usize>(
     problem: &EngageProblem<M, N>,
     pursuer: &mut dyn Strategy<M, N>,
     evader: &mut dyn Strategy<M, N>,
+) -> EngageSolution<N> {
+    fly(problem, pursuer, evader, true)
+}
+
+/// [`simulate`] without keeping the updates ([`EngageSolution::updates`] is empty; the
+/// fallback counts are kept): the same outcome, times and ranges in constant memory, for
+/// outputs that need no path (summaries, sweep rows).
+pub fn simulate_summary<M: Model<N>, const N: usize>(
+    problem: &EngageProblem<M, N>,
+    pursuer: &mut dyn Strategy<M, N>,
+    evader: &mut dyn Strategy<M, N>,
+) -> EngageSolution<N> {
+    fly(problem, pursuer, evader, false)
+}
+
+fn fly<M: Model<N>, const N: usize>(
+    problem: &EngageProblem<M, N>,
+    pursuer: &mut dyn Strategy<M, N>,
+    evader: &mut dyn Strategy<M, N>,
+    keep: bool,
 ) -> EngageSolution<N> {
     let m = &problem.model;
     let opts = &problem.options;
@@ -337,7 +388,10 @@ pub fn simulate<M: Model<N>, const N: usize>(
         end_time: 0.0,
         min_range: r0,
         min_range_time: 0.0,
-        updates: Vec::with_capacity((opts.max_time / opts.dt).ceil().min(1e6) as usize + 1),
+        updates: match keep {
+            true => Vec::with_capacity((opts.max_time / opts.dt).ceil().min(1e5) as usize + 1),
+            false => Vec::new(),
+        },
         final_state: y,
         started_inside: false,
         stop_detail: None,
@@ -365,13 +419,16 @@ pub fn simulate<M: Model<N>, const N: usize>(
 
     if r0 <= big_r {
         let (controls, diagnostics) = decide_all(&mut flyer, 0.0, &y);
-        sol.record(Update {
-            t: 0.0,
-            state: y,
-            controls,
-            diagnostics,
-            range: r0,
-        });
+        sol.record(
+            Update {
+                t: 0.0,
+                state: y,
+                controls,
+                diagnostics,
+                range: r0,
+            },
+            keep,
+        );
         sol.outcome = Outcome::Captured;
         sol.capture_time = Some(0.0);
         sol.started_inside = true;
@@ -394,13 +451,16 @@ pub fn simulate<M: Model<N>, const N: usize>(
     let mut t = 0.0;
     for k in 1..=n_updates {
         let (controls, diagnostics) = decide_all(&mut flyer, t, &y);
-        sol.record(Update {
-            t,
-            state: y,
-            controls,
-            diagnostics,
-            range: range(m, &y),
-        });
+        sol.record(
+            Update {
+                t,
+                state: y,
+                controls,
+                diagnostics,
+                range: range(m, &y),
+            },
+            keep,
+        );
         let t_next = (k as f64 * opts.dt).min(opts.max_time);
         let mut events: Vec<&mut dyn EventFn<Pair<N>>> = watches
             .iter_mut()

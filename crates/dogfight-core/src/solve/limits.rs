@@ -41,6 +41,7 @@ impl Limits {
                 format!("must be below limits.max_speed = {}", self.max_speed),
             ));
         }
+        crate::error::at_most("limits.max_speed", self.max_speed, MAX_SPEED, "ft/s")?;
         if self.max_abs_gamma >= core::f64::consts::FRAC_PI_2 {
             return Err(Error::field(
                 "limits.max_abs_gamma",
@@ -50,6 +51,46 @@ impl Limits {
         Ok(())
     }
 }
+
+/// The largest admissible [`Limits::max_speed`], ft/s (about Mach 90).
+pub const MAX_SPEED: f64 = 1e5;
+
+/// The ranges of integrator settings in which the solvers' results mean something:
+/// `rtol` in [1e-14, 1e-2] (below, rounding dominates; above, the invariants are not kept),
+/// `atol` in [0, 1e-2] (it is absolute, in ft, ft/s, rad and costate units), and at most
+/// [`MAX_STEPS`] steps (each may be recorded).
+pub fn check_tolerances(o: &crate::ode::Options) -> Result<(), Error> {
+    use crate::error::num;
+    if !(o.rtol.is_finite() && (1e-14..=1e-2).contains(&o.rtol)) {
+        return Err(Error::field(
+            "integrator.rtol",
+            format!("must be in [1e-14, 1e-2], got {}", num(o.rtol)),
+        ));
+    }
+    if !(o.atol.is_finite() && (0.0..=1e-2).contains(&o.atol)) {
+        return Err(Error::field(
+            "integrator.atol",
+            format!("must be in [0, 1e-2], got {}", num(o.atol)),
+        ));
+    }
+    if o.max_steps > MAX_STEPS {
+        return Err(Error::field(
+            "integrator.max_steps",
+            format!(
+                "must be at most {MAX_STEPS}, got {}; split a longer path (a sweep of shorter \
+                 durations)",
+                o.max_steps
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The most integrator steps of one path (see [`check_tolerances`]).
+pub const MAX_STEPS: usize = 1_000_000;
+
+/// The most points a backward path records with `Record::Every` (`--sample-dt`).
+pub const MAX_SAMPLES: f64 = 1e6;
 
 pub(crate) const LIMIT_FIELDS: [&str; 3] = ["max_speed", "min_speed", "max_abs_gamma"];
 

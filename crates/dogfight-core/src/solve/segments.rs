@@ -258,14 +258,20 @@ where
                 .iter_mut()
                 .map(|w| w as &mut dyn EventFn<S>)
                 .collect();
-            ode::integrate(sys, t0, y_seg, -duration, &opts, &mut events, &mut |s| {
+            ode::integrate_counted(sys, t0, y_seg, -duration, &opts, &mut events, &mut |s| {
                 last_h = (s.t() - s.t_prev()).abs();
                 on_step(s, &held);
             })
         };
         let out = match r {
             Ok(out) => out,
-            Err(e) => return Err((e, total)),
+            Err((e, spent)) => {
+                // The failed segment's work counts too (Stats of the whole path).
+                total.n_rhs += spent.n_rhs;
+                total.n_accepted += spent.n_accepted;
+                total.n_rejected += spent.n_rejected;
+                return Err((e, total));
+            }
         };
         total.n_rhs += out.stats.n_rhs;
         total.n_accepted += out.stats.n_accepted;

@@ -21,9 +21,12 @@ const VELOCITIES: [&str; 6] = ["p_vx", "p_vy", "p_vz", "e_vx", "e_vy", "e_vz"];
 pub fn read_trajectory_csv(path: impl AsRef<Path>) -> Result<Trajectory, PlotError> {
     let path = path.as_ref();
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| PlotError::Io {
-        file: file.clone(),
-        source,
+    use crate::input::{read_capped, MAX_LINE_BYTES, MAX_TABLE_BYTES};
+    let bytes = read_capped(path, MAX_TABLE_BYTES, Some(MAX_LINE_BYTES)).map_err(|source| {
+        PlotError::Io {
+            file: file.clone(),
+            source,
+        }
     })?;
     parse(&file, &bytes)
 }

@@ -2,7 +2,6 @@
 //! from `--from FILE` through [`StartRow`]), and the per-pair summary of a finished sweep
 //! (read back through [`EngageSweepRow`]).
 
-use std::fs::File;
 use std::io;
 use std::path::Path;
 
@@ -22,7 +21,13 @@ pub fn law_pairs(
     model: ModelKind,
 ) -> Result<Vec<(String, String)>, SweepError> {
     for (names, field) in [(pursuers, "pursuer"), (evaders, "evader")] {
-        for n in names {
+        for (i, n) in names.iter().enumerate() {
+            if names[..i].contains(n) {
+                return Err(invalid(
+                    &format!("--{field}"),
+                    format!("'{n}' is given twice (each law once: every pair is one row)"),
+                ));
+            }
             if n == "open-loop" {
                 return Err(invalid(
                     field,
@@ -140,7 +145,9 @@ pub struct FileStart {
 pub fn read_starts(path: &Path) -> Result<Vec<FileStart>, SweepError> {
     let field = format!("--from {}", path.display());
     let bad = |reason: String| invalid(&field, reason);
-    let file = File::open(path).map_err(|e| bad(e.to_string()))?;
+    use crate::input::{Capped, MAX_LINE_BYTES, MAX_TABLE_BYTES};
+    let file = crate::input::open(path).map_err(|e| bad(e.to_string()))?;
+    let file = Capped::new(file, MAX_TABLE_BYTES, Some(MAX_LINE_BYTES));
     let mut rd = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_reader(file);
@@ -272,7 +279,7 @@ pub fn pair_stats(path: &Path, pairs: &[(String, String)]) -> Result<Vec<PairSta
 pub fn summary_table(pairs: &[(String, String)], stats: &[PairStats]) -> String {
     let s = |x: Option<f64>| x.map_or("-".into(), |x| format!("{x:.3}"));
     let mut t = String::from(
-        "| pursuer | evader | runs | captured | capture rate | mean Value (s) | median | p90 | \
+        "| pursuer | evader | runs | captured | capture rate | mean capture time (s) | median | p90 | \
          mean (capture - minimax) (s) |\n|---|---|---|---|---|---|---|---|---|\n",
     );
     for ((p, e), a) in pairs.iter().zip(stats) {

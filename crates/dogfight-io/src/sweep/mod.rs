@@ -14,7 +14,7 @@
 //! is byte for byte the file of an uninterrupted run.
 
 use std::fs::{File, OpenOptions};
-use std::io::{self, Read, Seek, SeekFrom, Write};
+use std::io::{self, BufRead, Read, Seek, SeekFrom, Write};
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -102,6 +102,8 @@ pub struct SweepJob {
     pub random: Option<u64>,
     /// The seed of `--random` (row i of a random design uses stream i).
     pub seed: u64,
+    /// The scenario's `duration`, s (`sweep backward`'s default for `--duration`).
+    pub duration: Option<f64>,
     clmax: Option<f64>,
     scenario_text: String,
 }
@@ -112,16 +114,47 @@ impl SweepJob {
         let (s, scenario_text) = match scenario {
             Some(p) => (
                 Scenario::from_file(p)?,
-                std::fs::read_to_string(p).unwrap_or_default(),
+                crate::input::read_text(p, crate::input::MAX_INPUT_BYTES).unwrap_or_default(),
             ),
             None => (Scenario::default(), String::new()),
         };
+        s.check()?;
         let params = s.params_with(o);
         params.validate()?;
         let options = s.backward_options();
         options.limits.validate()?;
         options.ode.validate().map_err(dogfight_core::Error::from)?;
-        let model: ModelKind = o.model.as_deref().unwrap_or("standard").parse()?;
+        // --model, else the scenario's, else standard.
+        let model: ModelKind = o
+            .model
+            .as_deref()
+            .or(s.model.as_deref())
+            .unwrap_or("standard")
+            .parse()?;
+        for (key, given, why) in [
+            (
+                "terminal",
+                s.terminal.is_some(),
+                "S1..S7 come from --grid or --random",
+            ),
+            (
+                "initial",
+                s.initial.is_some(),
+                "the starts come from --from or --random",
+            ),
+            (
+                "strategy",
+                s.strategy.is_some(),
+                "the laws are --pursuer and --evader",
+            ),
+        ] {
+            if given {
+                return Err(invalid(
+                    key,
+                    format!("a sweep does not use it ({why}); remove it from the scenario"),
+                ));
+            }
+        }
         let ranges = match &o.ranges {
             Some(p) => read_ranges(p)?,
             None => TerminalRanges::default(),
@@ -135,6 +168,15 @@ impl SweepJob {
         engage.validate()?;
         let threads = match o.threads {
             Some(0) => return Err(invalid("--threads", "must be at least 1")),
+            Some(n) if n > MAX_THREADS => {
+                return Err(invalid(
+                    "--threads",
+                    format!(
+                        "must be at most {MAX_THREADS}, got {n}; for more parallelism run \
+                         shards (--shard i/n) on several machines"
+                    ),
+                ))
+            }
             Some(n) => n,
             None => std::thread::available_parallelism().map_or(1, |n| n.get()),
         };
@@ -154,6 +196,7 @@ impl SweepJob {
             threads,
             random: o.random,
             seed: o.seed.unwrap_or(1),
+            duration: s.duration,
             clmax: o.clmax,
             scenario_text,
         })
@@ -177,6 +220,9 @@ impl SweepJob {
         })
     }
 }
+
+/// The most worker threads of one sweep (`--threads`).
+pub const MAX_THREADS: usize = 256;
 
 pub(crate) fn invalid(field: &str, reason: impl Into<String>) -> SweepError {
     SweepError::Invalid {
@@ -293,7 +339,8 @@ struct RangesFile {
 /// parameters not given keep the default range. Unknown keys are errors. The ranges are
 /// validated by the caller ([`TerminalRanges::validate`]) with the game's capture radius.
 pub fn read_ranges(path: &Path) -> Result<TerminalRanges, SweepError> {
-    let text = std::fs::read_to_string(path).map_err(|e| io_err(path, e))?;
+    let text = crate::input::read_text(path, crate::input::MAX_INPUT_BYTES)
+        .map_err(|e| io_err(path, e))?;
     let f: RangesFile = toml::from_str(&text).map_err(|e| SweepError::Invalid {
         field: path.display().to_string(),
         reason: e.message().replace('\n', " "),
@@ -365,7 +412,8 @@ pub struct Journal {
 impl Journal {
     /// Opens `path` for the rows `rows` of the sweep `identity`, with CSV `header` (whose
     /// first column is `index`). Without `resume` the file must not exist (finished work is
-    /// never overwritten); with it, an existing file of the same sweep is continued.
+    /// never overwritten); with it, an existing file of the same sweep is continued after
+    /// every row it holds has been checked (see [`Journal::open_checked`]).
     pub fn open(
         path: &Path,
         header: &str,
@@ -373,9 +421,27 @@ impl Journal {
         rows: Range<u64>,
         resume: bool,
     ) -> Result<Journal, SweepError> {
+        Self::open_checked(path, header, identity, rows, resume, &|_| true)
+    }
+
+    /// [`Journal::open`], with `valid(line)` telling whether a row's line is one this sweep
+    /// writes (e.g. that it parses as the row type and writes back to the same bytes). On
+    /// `--resume` every complete row is checked: its column count, its index (consecutive
+    /// from the shard's first row) and `valid`. The rows from the first damaged one on are
+    /// dropped, with a warning, and computed again: since every row is a pure function of
+    /// its index, the finished file is still that of an uninterrupted run. The file is read
+    /// a line at a time (constant memory).
+    pub fn open_checked(
+        path: &Path,
+        header: &str,
+        identity: Value,
+        rows: Range<u64>,
+        resume: bool,
+        valid: &dyn Fn(&str) -> bool,
+    ) -> Result<Journal, SweepError> {
         let meta = meta_path(path);
         if resume && path.exists() {
-            return Self::reopen(path, header, identity, rows);
+            return Self::reopen(path, header, identity, rows, valid);
         }
         if path.exists() {
             return Err(SweepError::Io {
@@ -386,6 +452,8 @@ impl Journal {
                 ),
             });
         }
+        // The sidecar first: an output never exists without the record of what it is.
+        write_meta(&meta, &identity, false)?;
         let mut file = OpenOptions::new()
             .write(true)
             .create_new(true)
@@ -394,7 +462,6 @@ impl Journal {
         file.write_all(format!("{header}\n").as_bytes())
             .and_then(|_| file.flush())
             .map_err(|e| io_err(path, e))?;
-        write_meta(&meta, &identity, false)?;
         Ok(Journal {
             file,
             path: path.to_path_buf(),
@@ -409,20 +476,31 @@ impl Journal {
         header: &str,
         identity: Value,
         rows: Range<u64>,
+        valid: &dyn Fn(&str) -> bool,
     ) -> Result<Journal, SweepError> {
         let resume_err = |reason: String| SweepError::Resume {
             path: path.display().to_string(),
             reason,
         };
         let meta = meta_path(path);
-        let text = std::fs::read_to_string(&meta).map_err(|e| {
-            resume_err(format!(
-                "its sidecar {} cannot be read ({e}), so what it holds is unknown",
-                meta.display()
-            ))
-        })?;
-        let stored: Value = serde_json::from_str(&text)
-            .map_err(|e| resume_err(format!("{} is not valid JSON: {e}", meta.display())))?;
+        let stored = match crate::input::read_text(&meta, crate::input::MAX_INPUT_BYTES) {
+            Ok(text) => serde_json::from_str::<Value>(&text)
+                .map_err(|e| resume_err(format!("{} is not valid JSON: {e}", meta.display())))?,
+            // A full disk while the sidecar was first written leaves none (or an empty
+            // one); the header is written after it, so an output holding no row yet is
+            // started again (nothing is lost).
+            Err(e) => {
+                let len = std::fs::metadata(path).map_or(0, |m| m.len());
+                if len <= header.len() as u64 + 1 {
+                    std::fs::remove_file(path).map_err(|e| io_err(path, e))?;
+                    return Self::open_checked(path, header, identity, rows, false, valid);
+                }
+                return Err(resume_err(format!(
+                    "its sidecar {} cannot be read ({e}), so what it holds is unknown",
+                    meta.display()
+                )));
+            }
+        };
         if stored.get("identity") != Some(&identity) {
             let what = first_difference(stored.get("identity").unwrap_or(&Value::Null), &identity);
             return Err(resume_err(format!(
@@ -435,12 +513,18 @@ impl Journal {
             .write(true)
             .open(path)
             .map_err(|e| io_err(path, e))?;
-        let mut bytes = Vec::new();
-        file.read_to_end(&mut bytes).map_err(|e| io_err(path, e))?;
         let head = format!("{header}\n");
-        if !bytes.starts_with(head.as_bytes()) {
+        let columns = header.split(',').count();
+        let mut rd = io::BufReader::new(&mut file);
+        let mut line = Vec::new();
+        let n = (&mut rd)
+            .take(head.len() as u64)
+            .read_to_end(&mut line)
+            .map_err(|e| io_err(path, e))?;
+        if line != head.as_bytes() {
             // Killed before even the header was complete: start again.
-            if head.as_bytes().starts_with(&bytes) {
+            if head.as_bytes().starts_with(&line) && rd.fill_buf().map_or(false, |b| b.is_empty()) {
+                drop(rd);
                 file.set_len(0).map_err(|e| io_err(path, e))?;
                 file.seek(SeekFrom::Start(0)).map_err(|e| io_err(path, e))?;
                 file.write_all(head.as_bytes())
@@ -455,38 +539,50 @@ impl Journal {
             }
             return Err(resume_err("its header is not this sweep's".into()));
         }
-        // Keep whole lines only.
-        let end = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
-        let body = &bytes[head.len()..end];
-        let done = body.iter().filter(|&&b| b == b'\n').count() as u64;
-        if done > rows.end - rows.start {
-            return Err(resume_err(format!(
-                "it holds {done} rows, more than the {} of this sweep",
-                rows.end - rows.start
-            )));
-        }
-        if done > 0 {
-            let last = body[..body.len() - 1]
-                .rsplit(|&b| b == b'\n')
-                .next()
-                .unwrap_or_default();
-            let index = std::str::from_utf8(last)
-                .ok()
-                .and_then(|l| l.split(',').next())
-                .and_then(|s| s.parse::<u64>().ok());
-            let want = rows.start + done - 1;
-            if index != Some(want) {
+        // Whole, valid rows only: the first row that is not (a partial last line, or a
+        // damaged one) and everything after it is dropped and computed again.
+        let mut end = n as u64;
+        let mut next = rows.start;
+        let mut damaged = None;
+        loop {
+            line.clear();
+            let k = rd
+                .read_until(b'\n', &mut line)
+                .map_err(|e| io_err(path, e))?;
+            if k == 0 || line.last() != Some(&b'\n') {
+                break;
+            }
+            if next >= rows.end {
                 return Err(resume_err(format!(
-                    "its last row should have index {want}, found {index:?}"
+                    "it holds more than the {} rows of this sweep",
+                    rows.end - rows.start
                 )));
             }
+            let text = std::str::from_utf8(&line[..k - 1]).ok();
+            let ok = text.is_some_and(|t| {
+                let index = t.split(',').next().and_then(|s| s.parse::<u64>().ok());
+                csv_cells(t) == columns && index == Some(next) && valid(t)
+            });
+            if !ok {
+                damaged = Some(next);
+                break;
+            }
+            end += k as u64;
+            next += 1;
         }
-        file.set_len(end as u64).map_err(|e| io_err(path, e))?;
+        drop(rd);
+        if let Some(i) = damaged {
+            eprintln!(
+                "{}: row {i} is damaged; it and the rows after it are computed again",
+                path.display()
+            );
+        }
+        file.set_len(end).map_err(|e| io_err(path, e))?;
         file.seek(SeekFrom::End(0)).map_err(|e| io_err(path, e))?;
         Ok(Journal {
             file,
             path: path.to_path_buf(),
-            next: rows.start + done,
+            next,
             rows,
             identity,
         })
@@ -512,6 +608,17 @@ impl Journal {
         self.file.sync_all().map_err(|e| io_err(&self.path, e))?;
         write_meta(&meta_path(&self.path), &self.identity, true)
     }
+}
+
+/// The number of cells of one CSV line (quotes respected).
+fn csv_cells(line: &str) -> usize {
+    let mut rd = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .from_reader(line.as_bytes());
+    rd.records()
+        .next()
+        .and_then(Result::ok)
+        .map_or(0, |r| r.len())
 }
 
 fn write_meta(path: &Path, identity: &Value, complete: bool) -> Result<(), SweepError> {
@@ -617,6 +724,17 @@ impl SweepOutput {
                 parquet: None,
             }
         };
+        for p in [Some(&o.journal), o.parquet.as_ref()].into_iter().flatten() {
+            if p.is_dir() {
+                return Err(invalid(&field, "is a directory; give a file name"));
+            }
+            if p.exists() && !p.is_file() {
+                return Err(invalid(
+                    &field,
+                    "is not a regular file (a sweep writes its rows to a file it can resume)",
+                ));
+            }
+        }
         if o.parquet.as_ref().is_some_and(|p| p.exists()) && !resume {
             return Err(invalid(&field, "exists already: remove it first"));
         }

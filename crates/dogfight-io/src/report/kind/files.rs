@@ -65,7 +65,9 @@ pub fn surfaces_csv(region: &Region) -> String {
     csv
 }
 
-/// verify.csv: every play of the verification.
+/// verify.csv: every play of the verification. `capture_margin` is empty where it is not a
+/// finite number: for D > 0 (the pursuer has the larger force) every start is captured and
+/// the margin G is +infinite ([`dogfight_core::kind::capture_margin`]).
 pub fn verify_csv(v: &Verification) -> String {
     let mut csv = String::from(
         "rho,v_r,v_t,tau_surface,dv_t,capture_margin,value,pursuer,evader,capture_time,min_range\n",
@@ -79,7 +81,7 @@ pub fn verify_csv(v: &Verification) -> String {
             r.v_t,
             r.tau_surface,
             r.dv_t,
-            r.capture_margin,
+            or_empty(Some(r.capture_margin).filter(|m| m.is_finite())),
             or_empty(r.value),
             r.pursuer,
             r.evader,
