@@ -30,7 +30,7 @@ pub struct CaptureRegionArgs {
     #[arg(long, allow_hyphen_values = true)]
     ratio: Option<f64>,
     /// The forces of thesis Run N (1-4): F = k_D V(t_f)^2 C_Lmax for each aircraft.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     run: Option<usize>,
     /// Capture radius R, ft.
     #[arg(long, allow_hyphen_values = true, default_value_t = 5000.0)]
@@ -43,10 +43,15 @@ pub struct CaptureRegionArgs {
     )]
     grid: String,
     /// Starts verified by play on each side of the surface, per range (0: none).
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = 3, allow_hyphen_values = true)]
     verify: usize,
     /// v_t displacements from the surface for the play verification, ft/s.
-    #[arg(long, value_delimiter = ',', default_value = "10,1,0.1")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "10,1,0.1",
+        allow_hyphen_values = true
+    )]
     offsets: Vec<f64>,
     /// Control update interval of the plays, s.
     #[arg(long, allow_hyphen_values = true, default_value_t = 0.01)]

@@ -33,10 +33,10 @@ const OVERLAY_RUNS: [usize; 2] = [2, 3];
 pub fn run(a: ReproduceArgs) -> Result<()> {
     a.acmi.options()?;
     // The outputs, checked before the work (a directory, writable; the recording a file).
-    crate::figures::prepare(&a.out)?;
     if let Some(p) = &a.acmi.acmi {
         crate::outputs::writable("--acmi", p)?;
     }
+    crate::figures::prepare(&a.out)?;
     let clock = Instant::now();
     let params = GameParams::default();
     let r = params.capture_radius;

@@ -33,7 +33,7 @@ pub struct SolveArgs {
     #[arg(long, allow_hyphen_values = true)]
     deadline: Option<f64>,
     /// Bound on the Newton iterations (default 120).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     max_iterations: Option<usize>,
     /// Print one JSON object to stdout.
     #[arg(long)]

@@ -101,7 +101,7 @@ pub(crate) fn non_negative(field: &str, value: f64) -> Result<f64, Error> {
 /// when it is very large or very small (1e308, not a 309-digit integer).
 pub fn num(x: f64) -> String {
     let a = x.abs();
-    if x.is_finite() && x != 0.0 && !(1e-4..1e15).contains(&a) {
+    if x.is_finite() && x != 0.0 && !(1e-4..1e6).contains(&a) {
         format!("{x:e}")
     } else {
         x.to_string()

@@ -141,12 +141,30 @@ fn from_backward_json(v: &Value) -> Result<Initial, Error> {
         None | Some(Value::Null) => None,
         Some(d) => Some(number(d, "duration")?),
     };
+    // What the backward run was made with (`output::add_replay_settings`), under a
+    // scenario's keys: the replay flies the same game.
+    fn section<T: serde::de::DeserializeOwned>(v: &Value, key: &str) -> Result<Option<T>, Error> {
+        match v.get(key) {
+            None | Some(Value::Null) => Ok(None),
+            Some(s) => serde_json::from_value(s.clone())
+                .map(Some)
+                .map_err(|e| Error::field(key, crate::input::clip(&e.to_string(), 120))),
+        }
+    }
+    let scenario = Scenario {
+        game: section(v, "game")?,
+        pursuer: section(v, "pursuer")?,
+        evader: section(v, "evader")?,
+        integrator: section(v, "integrator")?,
+        limits: section(v, "limits")?,
+        ..Scenario::default()
+    };
     Ok(Initial {
         flights,
         model,
         terminal,
         duration,
-        scenario: Scenario::default(),
+        scenario,
     })
 }
 
@@ -163,6 +181,9 @@ pub struct EngageJob {
     pub laws: [String; 2],
     /// Update interval, duration, integrator and limits.
     pub options: EngageOptions,
+    /// The integrator settings and limits of the backward run an `open-loop` law replays
+    /// (the file's).
+    pub backward: BackwardOptions,
     /// S1..S7 of the backward run the start came from (`backward --json`).
     pub terminal: Option<TerminalParams>,
     /// The duration of that run, s.
@@ -198,7 +219,7 @@ impl EngageJob {
         let opts = BackwardOptions {
             record: Record::Every(0.01),
             through_capture_sphere: true,
-            ..BackwardOptions::default()
+            ..self.backward
         };
         Some((self.terminal_state()?, self.duration?, opts))
     }
@@ -232,6 +253,7 @@ impl Initial {
             Some(m) => m.parse()?,
             None => self.model.unwrap_or(ModelKind::Standard),
         };
+        self.check_replay_flags(o, model)?;
         let strat = s.strategy.clone().unwrap_or_default();
         let mut laws = [String::new(), String::new()];
         for (slot, (flag, file, field)) in laws.iter_mut().zip([
@@ -266,10 +288,50 @@ impl Initial {
             flights: self.flights,
             laws,
             options,
+            backward: s.backward_options(),
             terminal: self.terminal,
             duration: self.duration,
             acmi,
         })
+    }
+
+    /// A flag that contradicts the backward run the start came from (`backward --json`) is
+    /// refused rather than silently flying another game: `--model` other than the run's, and
+    /// `--clmax` other than the run's C_Lmax (when the file records it).
+    fn check_replay_flags(&self, o: &Overrides, model: ModelKind) -> Result<(), Error> {
+        if self.terminal.is_none() {
+            return Ok(());
+        }
+        if let (Some(m), Some(run)) = (&o.model, self.model) {
+            if model != run {
+                return Err(Error::field(
+                    "--model",
+                    format!(
+                        "{m} contradicts the backward run's model ({run}) the start comes from; \
+                         drop --model, or compute the start with that model"
+                    ),
+                ));
+            }
+        }
+        if let Some(c) = o.clmax {
+            let file = [&self.scenario.pursuer, &self.scenario.evader]
+                .map(|a| a.as_ref().and_then(|a| a.cl_max));
+            if let [Some(p), Some(e)] = file {
+                if c != p || c != e {
+                    return Err(Error::field(
+                        "--clmax",
+                        format!(
+                            "{} contradicts the backward run's C_Lmax (pursuer {}, evader {}); \
+                             drop --clmax, or compute the start with it",
+                            dogfight_core::error::num(c),
+                            dogfight_core::error::num(p),
+                            dogfight_core::error::num(e)
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Validates the file merged with `o` into a shooting job (the standard model only).

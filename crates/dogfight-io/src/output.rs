@@ -1,9 +1,9 @@
 //! Results as JSON; the CSV writers live in [`crate::table`] (re-exported here).
 
 use dogfight_core::model::{Flight, Model};
-use dogfight_core::solve::backward::{BackwardSolution, Sample};
+use dogfight_core::solve::backward::{BackwardOptions, BackwardSolution, Sample};
 use dogfight_core::solve::engage::{EngageSolution, Fallbacks};
-use dogfight_core::{Player, TerminalParams};
+use dogfight_core::{GameParams, Player, TerminalParams};
 use serde_json::{json, Value};
 
 pub use crate::table::{
@@ -55,6 +55,32 @@ pub fn backward_json<const N: usize, M: Model<N>>(
             "rejected_steps": sol.stats.n_rejected,
         },
     })
+}
+
+/// Adds to a `backward --json` object what replaying it needs (`simulate --initial`): the
+/// game and aircraft constants (`game`: g, capture_radius; `pursuer`, `evader`: k_t, k_d,
+/// k_0, k_i, cl_max and force when set), the `integrator` tolerances and the `limits`
+/// (max_abs_gamma_deg in degrees), under the keys of a scenario file.
+pub fn add_replay_settings(v: &mut Value, params: &GameParams, options: &BackwardOptions) {
+    let l = &options.limits;
+    let extra = json!({
+        "game": { "g": params.g, "capture_radius": params.capture_radius },
+        "pursuer": params.pursuer,
+        "evader": params.evader,
+        "integrator": {
+            "rtol": options.ode.rtol,
+            "atol": options.ode.atol,
+            "max_steps": options.ode.max_steps,
+        },
+        "limits": {
+            "max_speed": l.max_speed,
+            "min_speed": l.min_speed,
+            "max_abs_gamma_deg": l.max_abs_gamma.to_degrees(),
+        },
+    });
+    if let (Value::Object(v), Value::Object(extra)) = (v, extra) {
+        v.extend(extra);
+    }
 }
 
 /// The `simulate --json` object: `outcome`, `capture_time` (null unless captured),

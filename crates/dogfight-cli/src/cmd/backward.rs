@@ -99,7 +99,8 @@ fn write<const N: usize, M: Model<N>>(
         let track = acmi::backward_track(problem, &label).map_err(CliError::usage)?;
         write_acmi(path, opts, &[track], &title)?;
     }
-    let v = output::backward_json(model, Some(&job.terminal), sol);
+    let mut v = output::backward_json(model, Some(&job.terminal), sol);
+    output::add_replay_settings(&mut v, &job.params, &job.options);
     match out.json {
         true => println!("{}", serde_json::to_string_pretty(&v)?),
         false => println!("{}", output::backward_summary(M::NAME, &job.terminal, sol)),

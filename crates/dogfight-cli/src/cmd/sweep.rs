@@ -41,10 +41,15 @@ pub struct Common {
     #[arg(long)]
     out: PathBuf,
     /// Rows drawn at random on the usable part of the ranges.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     random: Option<u64>,
     /// Seed of --random.
-    #[arg(long, value_name = "K", default_value_t = 1)]
+    #[arg(
+        long,
+        value_name = "K",
+        default_value_t = 1,
+        allow_hyphen_values = true
+    )]
     seed: u64,
     /// TOML file of ranges: s1 = [min, max] ... s7 = [min, max] (ft/s, rad); the rest keep
     /// the defaults (S1, S5 700..1400 ft/s; S2, S3, S6 +-0.3 rad; S4, S7 +-0.5 rad).
@@ -60,10 +65,10 @@ pub struct Common {
     #[arg(long)]
     model: Option<String>,
     /// Worker threads (default: all cores). The rows do not depend on it.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     threads: Option<usize>,
     /// Compute only slice i of n (0-based), e.g. a job array's task index: --shard 3/16.
-    #[arg(long, value_name = "i/n")]
+    #[arg(long, value_name = "i/n", allow_hyphen_values = true)]
     shard: Option<String>,
     /// Continue an interrupted sweep's --out file.
     #[arg(long)]
@@ -75,7 +80,7 @@ pub struct BackwardSweepArgs {
     #[command(flatten)]
     common: Common,
     /// Grid over the ranges: s1=4,s4=11 (parameters not named sit mid-range).
-    #[arg(long, value_name = "SPEC")]
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
     grid: Option<String>,
     /// Seconds of backward integration (default: the scenario's duration, else 10).
     #[arg(long, allow_hyphen_values = true)]
@@ -101,7 +106,12 @@ pub struct EngageSweepArgs {
     from: Option<PathBuf>,
     /// With --random: each start is drawn by integrating backward from random S1..S7 for a
     /// random duration in MIN:MAX seconds (its open-loop minimax Value).
-    #[arg(long, default_value = "2:12", value_name = "MIN:MAX")]
+    #[arg(
+        long,
+        default_value = "2:12",
+        value_name = "MIN:MAX",
+        allow_hyphen_values = true
+    )]
     durations: String,
     /// Seconds between control updates.
     #[arg(long, allow_hyphen_values = true)]
