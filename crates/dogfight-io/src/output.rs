@@ -2,7 +2,7 @@
 
 use dogfight_core::model::{Flight, Model};
 use dogfight_core::solve::backward::{BackwardOptions, BackwardSolution, Sample};
-use dogfight_core::solve::engage::{EngageSolution, Fallbacks};
+use dogfight_core::solve::engage::{EngageSolution, Fallbacks, Outcome};
 use dogfight_core::{GameParams, Player, TerminalParams};
 use serde_json::{json, Value};
 
@@ -153,7 +153,10 @@ pub fn engage_summary<const N: usize>(
     format!(
         "{pursuer} vs {evader} ({model} model, dt {dt}): {} at {:.4} s; min range {:.1} ft at \
          {:.4} s; fallbacks: pursuer {}, evader {}",
-        sol.outcome.name(),
+        match (&sol.stop_detail, sol.outcome) {
+            (Some(why), Outcome::Stopped) => format!("stopped ({why})"),
+            _ => sol.outcome.name().to_string(),
+        },
         sol.capture_time.unwrap_or(sol.end_time),
         sol.min_range,
         sol.min_range_time,
