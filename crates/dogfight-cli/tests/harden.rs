@@ -894,3 +894,88 @@ fn d05_open_loop_replay_flies_the_backward_run_s_game() {
         );
     }
 }
+
+/// `fallback = "none"` stops the engagement where a law needs its fallback, with the reason
+/// on the summary line and in the JSON; by default the fallbacks are counted there.
+#[test]
+fn d16_fallback_none_stops_loudly() {
+    let base = [
+        "simulate",
+        "--initial",
+        HEAD_ON,
+        "--pursuer",
+        "optimal",
+        "--evader",
+        "pseudo",
+        "--max-time",
+        "0.5",
+        "--json",
+    ];
+    let o = dogfight(&base);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let n = v["fallbacks"]["pursuer"]["updates"].as_u64().unwrap();
+    assert!(n > 0, "the default flies the fallback and counts it: {v}");
+    let mut strict = base.to_vec();
+    strict.extend(["--fallback", "none"]);
+    let o = dogfight(&strict);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["outcome"], "stopped", "{v}");
+    assert!(
+        v["stop_detail"]
+            .as_str()
+            .unwrap()
+            .contains("fallback = \"none\""),
+        "{v}"
+    );
+    let t0 = v["fallbacks"]["pursuer"]["first"].as_f64().unwrap();
+    assert_eq!(
+        v["end_time"].as_f64(),
+        Some(t0),
+        "stops at the first fallback: {v}"
+    );
+    strict.pop();
+    strict.push("maybe");
+    assert_bad_input(&strict, "fallback: 'maybe' is not default or none");
+}
+
+/// The example a new user runs first ends in capture under its own laws, and a stopped
+/// engagement says why on the summary line.
+#[test]
+fn new_user_example_captures_and_stopped_says_why() {
+    let o = dogfight(&["simulate", "--initial", "examples/tail_chase.toml"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let line = String::from_utf8(o.stdout).unwrap();
+    assert!(line.contains(": captured at "), "{line}");
+    let o = dogfight(&[
+        "simulate",
+        "--initial",
+        HEAD_ON,
+        "--pursuer",
+        "optimal",
+        "--evader",
+        "pseudo",
+        "--max-time",
+        "0.5",
+        "--fallback",
+        "none",
+    ]);
+    let line = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        line.contains("stopped (the pursuer's law needed its fallback"),
+        "{line}"
+    );
+    let help = String::from_utf8(dogfight(&["simulate", "--help"]).stdout).unwrap();
+    for name in dogfight_names() {
+        assert!(help.contains(name), "--help lacks {name}");
+    }
+    assert!(
+        help.contains("else 0.01") && help.contains("else 60"),
+        "{help}"
+    );
+}
+
+fn dogfight_names() -> [&'static str; 3] {
+    ["optimal", "escape", "pseudo"]
+}

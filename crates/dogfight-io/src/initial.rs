@@ -190,6 +190,9 @@ pub struct EngageJob {
     pub duration: Option<f64>,
     /// The ACMI reference point, when a recording is asked for.
     pub acmi: Option<AcmiOptions>,
+    /// `fallback = "none"`: stop the engagement at the first update where a law needs its
+    /// fallback, instead of flying it.
+    pub stop_on_fallback: bool,
 }
 
 impl EngageJob {
@@ -273,6 +276,16 @@ impl Initial {
         let options = s.engage_options_with(o);
         options.validate()?;
         let acmi = o.acmi.resolve()?;
+        let stop_on_fallback = match o.fallback.as_deref().or(strat.fallback.as_deref()) {
+            None | Some("default") => false,
+            Some("none") => true,
+            Some(other) => {
+                return Err(Error::field(
+                    "fallback",
+                    format!("'{}' is not default or none", crate::input::clip(other, 40)),
+                ))
+            }
+        };
         for (name, field) in laws.iter().zip(["pursuer", "evader"]) {
             if name == "open-loop" && (self.terminal.is_none() || self.duration.is_none()) {
                 return Err(Error::field(
@@ -292,6 +305,7 @@ impl Initial {
             terminal: self.terminal,
             duration: self.duration,
             acmi,
+            stop_on_fallback,
         })
     }
 

@@ -178,6 +178,10 @@ pub struct StrategySection {
     pub pursuer: Option<String>,
     /// The evader's law.
     pub evader: Option<String>,
+    /// What a law does where it has no answer (`optimal` without a converged solve, the
+    /// vectogram-based laws without a valid root of 6-95): "default", its documented
+    /// fallback (flagged in the outputs), or "none", which stops the engagement there.
+    pub fallback: Option<String>,
 }
 
 /// `[game]`.
@@ -261,6 +265,8 @@ pub struct Overrides {
     pub dt: Option<f64>,
     /// `--max-time`: longest engagement (or solve), s.
     pub max_time: Option<f64>,
+    /// `--fallback` of `simulate`: "default" or "none".
+    pub fallback: Option<String>,
     /// `--max-iterations` of `solve`.
     pub max_iterations: Option<usize>,
     /// `--ranges FILE` of a sweep.

@@ -40,6 +40,13 @@ pub struct SimulateArgs {
     /// C_Lmax of both aircraft (default 0.75).
     #[arg(long, allow_hyphen_values = true)]
     clmax: Option<f64>,
+    /// What a law does where it has no answer (`optimal` without a converged solve, the
+    /// vectogram-based laws without a valid root of 6-95): default (its documented fallback,
+    /// counted in the summary, the JSON and --fallback-columns) or none (the engagement stops
+    /// there, as "stopped" with the reason). Default: the file's [strategy] fallback, else
+    /// default.
+    #[arg(long, value_name = "default|none")]
+    fallback: Option<String>,
     #[command(flatten)]
     pub out: OutputArgs,
     /// Add the columns p_fallback and e_fallback to the CSV: 1 where that law used its
@@ -59,6 +66,7 @@ impl SimulateArgs {
             evader: self.evader.clone(),
             dt: self.dt,
             max_time: self.max_time,
+            fallback: self.fallback.clone(),
             acmi: self.out.acmi.overrides(),
             ..Overrides::default()
         };
@@ -95,10 +103,11 @@ fn fly<const N: usize, M: Laws<N>>(
     let mut evader = laws.pop().expect("two laws");
     let mut pursuer = laws.pop().expect("two laws");
     // Keep the updates only for the outputs that draw the path.
-    let sol = match out.csv.is_some() || out.acmi.acmi.is_some() {
-        true => engage::simulate(&problem, pursuer.as_mut(), evader.as_mut()),
-        false => engage::simulate_summary(&problem, pursuer.as_mut(), evader.as_mut()),
+    let how = engage::Flying {
+        keep_updates: out.csv.is_some() || out.acmi.acmi.is_some(),
+        stop_on_fallback: [job.stop_on_fallback; 2],
     };
+    let sol = engage::simulate_with(&problem, pursuer.as_mut(), evader.as_mut(), how);
     write(problem.model(), job, &sol, out, fallbacks)
 }
 

@@ -356,7 +356,34 @@ pub fn simulate<M: Model<N>, const N: usize>(
     pursuer: &mut dyn Strategy<M, N>,
     evader: &mut dyn Strategy<M, N>,
 ) -> EngageSolution<N> {
-    fly(problem, pursuer, evader, true)
+    fly(problem, pursuer, evader, true, [false; 2])
+}
+
+/// What [`simulate_with`] keeps and when it stops.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Flying {
+    /// Keep every update ([`EngageSolution::updates`]; else it is empty).
+    pub keep_updates: bool,
+    /// `[pursuer, evader]`: end the engagement as `stopped` at the first update where that
+    /// law uses its fallback ([`Diagnostics::fallback`]), instead of flying the fallback
+    /// (`fallback = "none"`).
+    pub stop_on_fallback: [bool; 2],
+}
+
+/// [`simulate`] with the choices of [`Flying`].
+pub fn simulate_with<M: Model<N>, const N: usize>(
+    problem: &EngageProblem<M, N>,
+    pursuer: &mut dyn Strategy<M, N>,
+    evader: &mut dyn Strategy<M, N>,
+    how: Flying,
+) -> EngageSolution<N> {
+    fly(
+        problem,
+        pursuer,
+        evader,
+        how.keep_updates,
+        how.stop_on_fallback,
+    )
 }
 
 /// [`simulate`] without keeping the updates ([`EngageSolution::updates`] is empty; the
@@ -367,7 +394,7 @@ pub fn simulate_summary<M: Model<N>, const N: usize>(
     pursuer: &mut dyn Strategy<M, N>,
     evader: &mut dyn Strategy<M, N>,
 ) -> EngageSolution<N> {
-    fly(problem, pursuer, evader, false)
+    fly(problem, pursuer, evader, false, [false; 2])
 }
 
 fn fly<M: Model<N>, const N: usize>(
@@ -375,6 +402,7 @@ fn fly<M: Model<N>, const N: usize>(
     pursuer: &mut dyn Strategy<M, N>,
     evader: &mut dyn Strategy<M, N>,
     keep: bool,
+    strict: [bool; 2],
 ) -> EngageSolution<N> {
     let m = &problem.model;
     let opts = &problem.options;
@@ -451,6 +479,28 @@ fn fly<M: Model<N>, const N: usize>(
     let mut t = 0.0;
     for k in 1..=n_updates {
         let (controls, diagnostics) = decide_all(&mut flyer, t, &y);
+        if let Some(who) = Player::BOTH
+            .into_iter()
+            .find(|w| strict[w.index()] && diagnostics[w.index()].fallback)
+        {
+            sol.record(
+                Update {
+                    t,
+                    state: y,
+                    controls,
+                    diagnostics,
+                    range: range(m, &y),
+                },
+                keep,
+            );
+            sol.outcome = Outcome::Stopped;
+            sol.stop_detail = Some(format!(
+                "the {who}'s law needed its fallback at t = {t:.4} s (fallback = \"none\")"
+            ));
+            sol.end_time = t;
+            sol.final_state = y;
+            return sol;
+        }
         sol.record(
             Update {
                 t,
