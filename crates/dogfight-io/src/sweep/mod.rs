@@ -523,7 +523,7 @@ impl Journal {
             .map_err(|e| io_err(path, e))?;
         if line != head.as_bytes() {
             // Killed before even the header was complete: start again.
-            if head.as_bytes().starts_with(&line) && rd.fill_buf().map_or(false, |b| b.is_empty()) {
+            if head.as_bytes().starts_with(&line) && rd.fill_buf().is_ok_and(|b| b.is_empty()) {
                 drop(rd);
                 file.set_len(0).map_err(|e| io_err(path, e))?;
                 file.seek(SeekFrom::Start(0)).map_err(|e| io_err(path, e))?;
