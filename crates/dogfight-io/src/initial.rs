@@ -33,9 +33,11 @@ pub struct Initial {
 /// Reads `path` (JSON if it ends in `.json` or starts with `{`, else TOML).
 pub fn read_initial(path: &Path) -> Result<Initial, ScenarioError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-        path: name.clone(),
-        source,
+    let text = crate::input::read_text(path, crate::input::MAX_INPUT_BYTES).map_err(|source| {
+        ScenarioError::Io {
+            path: name.clone(),
+            source,
+        }
     })?;
     let is_json =
         path.extension().is_some_and(|e| e == "json") || text.trim_start().starts_with('{');
@@ -99,9 +101,18 @@ fn from_backward_json(v: &Value) -> Result<Initial, Error> {
             chi: get("chi")?,
         };
     }
-    let model = match v.get("model").and_then(Value::as_str) {
-        Some(m) => Some(m.parse()?),
-        None => None,
+    let model = match v.get("model") {
+        Some(Value::String(m)) => Some(m.parse()?),
+        None | Some(Value::Null) => None,
+        Some(other) => {
+            return Err(Error::field(
+                "model",
+                format!(
+                    "must be a model name (standard, zero-g or vectogram), got {}",
+                    crate::input::clip(&other.to_string(), 60)
+                ),
+            ))
+        }
     };
     let terminal = match v.get("terminal") {
         Some(Value::Array(a)) => {
@@ -115,18 +126,45 @@ fn from_backward_json(v: &Value) -> Result<Initial, Error> {
                 .map_err(|_| Error::field("terminal", "needs seven numbers S1..S7"))?;
             Some(TerminalParams::new(s))
         }
-        _ => None,
+        None | Some(Value::Null) => None,
+        Some(other) => {
+            return Err(Error::field(
+                "terminal",
+                format!(
+                    "must be the seven numbers S1..S7, got {}",
+                    crate::input::clip(&other.to_string(), 60)
+                ),
+            ))
+        }
     };
     let duration = match v.get("duration") {
+        None | Some(Value::Null) => None,
         Some(d) => Some(number(d, "duration")?),
-        None => None,
+    };
+    // What the backward run was made with (`output::add_replay_settings`), under a
+    // scenario's keys: the replay flies the same game.
+    fn section<T: serde::de::DeserializeOwned>(v: &Value, key: &str) -> Result<Option<T>, Error> {
+        match v.get(key) {
+            None | Some(Value::Null) => Ok(None),
+            Some(s) => serde_json::from_value(s.clone())
+                .map(Some)
+                .map_err(|e| Error::field(key, crate::input::clip(&e.to_string(), 120))),
+        }
+    }
+    let scenario = Scenario {
+        game: section(v, "game")?,
+        pursuer: section(v, "pursuer")?,
+        evader: section(v, "evader")?,
+        integrator: section(v, "integrator")?,
+        limits: section(v, "limits")?,
+        ..Scenario::default()
     };
     Ok(Initial {
         flights,
         model,
         terminal,
         duration,
-        scenario: Scenario::default(),
+        scenario,
     })
 }
 
@@ -143,12 +181,18 @@ pub struct EngageJob {
     pub laws: [String; 2],
     /// Update interval, duration, integrator and limits.
     pub options: EngageOptions,
+    /// The integrator settings and limits of the backward run an `open-loop` law replays
+    /// (the file's).
+    pub backward: BackwardOptions,
     /// S1..S7 of the backward run the start came from (`backward --json`).
     pub terminal: Option<TerminalParams>,
     /// The duration of that run, s.
     pub duration: Option<f64>,
     /// The ACMI reference point, when a recording is asked for.
     pub acmi: Option<AcmiOptions>,
+    /// `fallback = "none"`: stop the engagement at the first update where a law needs its
+    /// fallback, instead of flying it.
+    pub stop_on_fallback: bool,
 }
 
 impl EngageJob {
@@ -178,7 +222,7 @@ impl EngageJob {
         let opts = BackwardOptions {
             record: Record::Every(0.01),
             through_capture_sphere: true,
-            ..BackwardOptions::default()
+            ..self.backward
         };
         Some((self.terminal_state()?, self.duration?, opts))
     }
@@ -205,12 +249,14 @@ impl Initial {
     /// and the backward run an `open-loop` law replays.
     pub fn resolve_engage(&self, o: &Overrides) -> Result<EngageJob, Error> {
         let s = &self.scenario;
+        s.check()?;
         let params = s.params_with(o);
         params.validate()?;
         let model: ModelKind = match &o.model {
             Some(m) => m.parse()?,
             None => self.model.unwrap_or(ModelKind::Standard),
         };
+        self.check_replay_flags(o, model)?;
         let strat = s.strategy.clone().unwrap_or_default();
         let mut laws = [String::new(), String::new()];
         for (slot, (flag, file, field)) in laws.iter_mut().zip([
@@ -230,6 +276,16 @@ impl Initial {
         let options = s.engage_options_with(o);
         options.validate()?;
         let acmi = o.acmi.resolve()?;
+        let stop_on_fallback = match o.fallback.as_deref().or(strat.fallback.as_deref()) {
+            None | Some("default") => false,
+            Some("none") => true,
+            Some(other) => {
+                return Err(Error::field(
+                    "fallback",
+                    format!("'{}' is not default or none", crate::input::clip(other, 40)),
+                ))
+            }
+        };
         for (name, field) in laws.iter().zip(["pursuer", "evader"]) {
             if name == "open-loop" && (self.terminal.is_none() || self.duration.is_none()) {
                 return Err(Error::field(
@@ -245,10 +301,51 @@ impl Initial {
             flights: self.flights,
             laws,
             options,
+            backward: s.backward_options(),
             terminal: self.terminal,
             duration: self.duration,
             acmi,
+            stop_on_fallback,
         })
+    }
+
+    /// A flag that contradicts the backward run the start came from (`backward --json`) is
+    /// refused rather than silently flying another game: `--model` other than the run's, and
+    /// `--clmax` other than the run's C_Lmax (when the file records it).
+    fn check_replay_flags(&self, o: &Overrides, model: ModelKind) -> Result<(), Error> {
+        if self.terminal.is_none() {
+            return Ok(());
+        }
+        if let (Some(m), Some(run)) = (&o.model, self.model) {
+            if model != run {
+                return Err(Error::field(
+                    "--model",
+                    format!(
+                        "{m} contradicts the backward run's model ({run}) the start comes from; \
+                         drop --model, or compute the start with that model"
+                    ),
+                ));
+            }
+        }
+        if let Some(c) = o.clmax {
+            let file = [&self.scenario.pursuer, &self.scenario.evader]
+                .map(|a| a.as_ref().and_then(|a| a.cl_max));
+            if let [Some(p), Some(e)] = file {
+                if c != p || c != e {
+                    return Err(Error::field(
+                        "--clmax",
+                        format!(
+                            "{} contradicts the backward run's C_Lmax (pursuer {}, evader {}); \
+                             drop --clmax, or compute the start with it",
+                            dogfight_core::error::num(c),
+                            dogfight_core::error::num(p),
+                            dogfight_core::error::num(e)
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Validates the file merged with `o` into a shooting job (the standard model only).
@@ -263,6 +360,7 @@ impl Initial {
                 format!("solve is for the standard model, the file names {m}"),
             ));
         }
+        self.scenario.check()?;
         let params = self.scenario.params_with(o);
         params.validate()?;
         if let Some(t) = o.max_time.filter(|t| !(t.is_finite() && *t > 0.0)) {

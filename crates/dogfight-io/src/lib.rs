@@ -6,6 +6,7 @@
 pub mod acmi;
 pub mod envelope;
 pub mod initial;
+pub mod input;
 pub mod markup;
 pub mod output;
 pub mod plot;

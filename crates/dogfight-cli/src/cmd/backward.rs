@@ -30,7 +30,7 @@ pub struct BackwardArgs {
     clmax: Option<f64>,
     /// Scenario TOML; the flags above override it.
     #[arg(long)]
-    scenario: Option<PathBuf>,
+    pub scenario: Option<PathBuf>,
     /// Record the CSV every DT seconds (dense output) instead of at every integrator step.
     #[arg(long, value_name = "DT", allow_hyphen_values = true)]
     sample_dt: Option<f64>,
@@ -99,7 +99,8 @@ fn write<const N: usize, M: Model<N>>(
         let track = acmi::backward_track(problem, &label).map_err(CliError::usage)?;
         write_acmi(path, opts, &[track], &title)?;
     }
-    let v = output::backward_json(model, Some(&job.terminal), sol);
+    let mut v = output::backward_json(model, Some(&job.terminal), sol);
+    output::add_replay_settings(&mut v, &job.params, &job.options);
     match out.json {
         true => println!("{}", serde_json::to_string_pretty(&v)?),
         false => println!("{}", output::backward_summary(M::NAME, &job.terminal, sol)),

@@ -19,7 +19,7 @@ pub struct SimulateArgs {
     /// The JSON of `dogfight backward --json` (its "start" is used), or a scenario TOML with
     /// [initial.pursuer] and [initial.evader].
     #[arg(long)]
-    initial: PathBuf,
+    pub initial: PathBuf,
     #[arg(long, help = laws_help("The pursuer's law"), long_help = laws_long_help("The pursuer's law"))]
     pursuer: Option<String>,
     #[arg(long, help = laws_help("The evader's law"), long_help = laws_long_help("The evader's law"))]
@@ -40,6 +40,13 @@ pub struct SimulateArgs {
     /// C_Lmax of both aircraft (default 0.75).
     #[arg(long, allow_hyphen_values = true)]
     clmax: Option<f64>,
+    /// What a law does where it has no answer (`optimal` without a converged solve, the
+    /// vectogram-based laws without a valid root of 6-95): default (its documented fallback,
+    /// counted in the summary, the JSON and --fallback-columns) or none (the engagement stops
+    /// there, as "stopped" with the reason). Default: the file's [strategy] fallback, else
+    /// default.
+    #[arg(long, value_name = "default|none")]
+    fallback: Option<String>,
     #[command(flatten)]
     pub out: OutputArgs,
     /// Add the columns p_fallback and e_fallback to the CSV: 1 where that law used its
@@ -59,6 +66,7 @@ impl SimulateArgs {
             evader: self.evader.clone(),
             dt: self.dt,
             max_time: self.max_time,
+            fallback: self.fallback.clone(),
             acmi: self.out.acmi.overrides(),
             ..Overrides::default()
         };
@@ -94,7 +102,12 @@ fn fly<const N: usize, M: Laws<N>>(
     }
     let mut evader = laws.pop().expect("two laws");
     let mut pursuer = laws.pop().expect("two laws");
-    let sol = engage::simulate(&problem, pursuer.as_mut(), evader.as_mut());
+    // Keep the updates only for the outputs that draw the path.
+    let how = engage::Flying {
+        keep_updates: out.csv.is_some() || out.acmi.acmi.is_some(),
+        stop_on_fallback: [job.stop_on_fallback; 2],
+    };
+    let sol = engage::simulate_with(&problem, pursuer.as_mut(), evader.as_mut(), how);
     write(problem.model(), job, &sol, out, fallbacks)
 }
 
