@@ -4,31 +4,15 @@
 //!
 //!     cargo run --release -p dogfight-core --example chapter7
 
-use dogfight_core::game::THESIS_RUNS;
-use dogfight_core::model::Standard;
-use dogfight_core::solve::backward::{self, BackwardProblem};
-use dogfight_core::solve::engage::{simulate, EngageOptions, EngageProblem};
-use dogfight_core::strategy::pseudo::{Pseudo, Variant};
-use dogfight_core::{GameParams, TerminalParams};
+use dogfight_core::prelude::*;
 
-fn main() {
-    let p = GameParams::default();
-    let model = Standard::new(&p);
+fn main() -> Result<(), Error> {
+    let game = Game::standard(&GameParams::default())?;
     for (i, s) in THESIS_RUNS.iter().enumerate() {
-        let t = TerminalParams::new(*s).terminal_state(p.capture_radius);
-        let bp = BackwardProblem::new(model.clone(), t, p.capture_radius, 10.0, Default::default())
-            .expect("thesis run is valid");
-        let sol = backward::solve(&bp);
-        let start = [sol.start.y[0], sol.start.y[2]];
-        let ep = EngageProblem::from_states(
-            model.clone(),
-            start,
-            p.capture_radius,
-            EngageOptions::default(),
-        )
-        .expect("valid start");
+        let path = game.backward(TerminalParams::new(*s)).solve()?;
+        let forward = game.engage_from(&path).build()?;
         for v in [Variant::Pseudo, Variant::Bang, Variant::Energy] {
-            let run = simulate(&ep, &mut Pseudo::new(v), &mut Pseudo::new(v));
+            let run = forward.simulate(&mut Pseudo::new(v), &mut Pseudo::new(v));
             let first = &run.updates[0];
             println!(
                 "run {} {:<14} {:<8} capture {:>8} min range {:8.1} ft at {:6.2} s; tau0 {:?} roots {:?} C_LE0 {:?}",
@@ -44,4 +28,5 @@ fn main() {
             );
         }
     }
+    Ok(())
 }

@@ -174,13 +174,13 @@ impl ValueStarts {
         if self.shooter.count_folds(&x)? != 0 {
             return None;
         }
-        let states = [sol.start.y[0], sol.start.y[2]];
+        let states = sol.start_states();
         let m = problem.model();
         Some(ValueStart {
             terminal,
             value: sol.duration,
-            flights: Player::BOTH.map(|who| m.flight(who, &states[who.index()])),
-            states,
+            flights: Player::BOTH.map(|who| m.flight(who, &states[who])),
+            states: states.into(),
             attempts: 0,
         })
     }

@@ -139,7 +139,7 @@ fn draw_one(
         let case = Case {
             terminal: tp.to_array(),
             duration,
-            start: [sol.start.y[0], sol.start.y[2]],
+            start: sol.start_states().into(),
         };
         return (Some(case), rejected);
     }
