@@ -43,7 +43,7 @@ pub struct SimulateArgs {
     /// What a law does where it has no answer (`optimal` without a converged solve, the
     /// vectogram-based laws without a valid root of 6-95): default (its documented fallback,
     /// counted in the summary, the JSON and --fallback-columns) or none (the engagement stops
-    /// there, as "stopped" with the reason). Default: the file's [strategy] fallback, else
+    /// there, as "stopped" with the reason). Default: the file's `[strategy]` fallback, else
     /// default.
     #[arg(long, value_name = "default|none")]
     fallback: Option<String>,
