@@ -21,8 +21,8 @@ pub const OUTPUTS: [&str; 4] = [
 
 #[derive(clap::Args)]
 pub struct EnvelopeArgs {
-    /// Scenario TOML with an [envelope] table (the slice, max_time, laws) and the usual
-    /// [game], [pursuer], [evader], [integrator], [limits] tables.
+    /// Scenario TOML with an envelope table (the slice, max_time, laws) and the usual
+    /// game, pursuer, evader, integrator and limits tables.
     #[arg(long)]
     scenario: PathBuf,
     /// Output directory (created): envelope.csv, summary.json, envelope.svg and .png.
