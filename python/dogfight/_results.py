@@ -4,6 +4,7 @@ columns; pandas and pyarrow are imported only when asked for)."""
 
 from __future__ import annotations
 
+import json as _json
 import math
 from typing import Any, Dict, List, Optional
 
@@ -63,7 +64,9 @@ class BackwardResult(_Table):
     (C_L and mu, or the vectogram's l1..l3; Eqs 4-17, 4-18, 6-14); ``hamiltonian`` (n,)
     H = 1 + H_P + H_E (zero along a minimax path, Eq. 4-57), ``h_p``, ``h_e``; ``start`` and
     ``terminal_state`` as in the JSON; ``stop``, ``stop_detail``, ``duration``, ``terminal``
-    (S1..S7), ``invariants``, ``stats``, ``entered_capture_sphere``, ``model``.
+    (S1..S7), ``invariants``, ``stats``, ``entered_capture_sphere``, ``model``; ``settings``: the game,
+    aircraft, integrator and limits it was made with, under the scenario's keys (what a replay
+    by ``simulate`` needs, as the JSON carries them).
     """
 
     def __init__(self, d: Dict[str, Any], terminal: List[float]):
@@ -87,10 +90,14 @@ class BackwardResult(_Table):
         self.terminal_state: Dict[str, Dict[str, float]] = _pair_dict(d["terminal_state"])
         self.invariants: Dict[str, float] = dict(d["invariants"])
         self.stats: Dict[str, int] = dict(d["stats"])
+        # The game, aircraft, integrator and limits the path was made with (what a replay by
+        # ``simulate`` needs), under the scenario's keys, as the CLI's JSON carries them.
+        self.settings: Dict[str, Any] = _json.loads(d.get("replay_json", "{}"))
 
     def json(self) -> Dict[str, Any]:
         """The object ``dogfight backward --json`` prints."""
         return {
+            **self.settings,
             "model": self.model,
             "duration": self.duration,
             "stop": self.stop,

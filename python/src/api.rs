@@ -186,10 +186,15 @@ fn run_backward<'py, const N: usize, M: Model<N>>(
     options: BackwardOptions,
 ) -> PyResult<Bound<'py, PyDict>> {
     let r = params.capture_radius;
+    // What the CLI's JSON adds for a replay (game, aircraft, integrator, limits): the same
+    // function, so `BackwardResult.json()` equals `backward --json`.
+    let replay = dogfight_io::output::replay_settings(params, &options).to_string();
     let problem = BackwardProblem::new(model, terminal.terminal_state(r), r, duration, options)
         .map_err(err)?;
     let sol = py.detach(|| bw::solve(&problem));
-    backward_dict(py, problem.model(), &sol)
+    let d = backward_dict(py, problem.model(), &sol)?;
+    d.set_item("replay_json", replay)?;
+    Ok(d)
 }
 
 /// `dogfight backward`: the open-loop minimax path from S1..S7 (Eqs 4-82..4-93), integrated

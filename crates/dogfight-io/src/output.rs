@@ -83,6 +83,14 @@ pub fn add_replay_settings(v: &mut Value, params: &GameParams, options: &Backwar
     }
 }
 
+/// What [`add_replay_settings`] adds, as an object of its own (for front ends that build the
+/// rest of the `backward --json` object themselves, such as the Python package).
+pub fn replay_settings(params: &GameParams, options: &BackwardOptions) -> Value {
+    let mut v = json!({});
+    add_replay_settings(&mut v, params, options);
+    v
+}
+
 /// The `simulate --json` object: `outcome`, `capture_time` (null unless captured),
 /// `min_range`, `min_range_time`, plus `end_time`, `started_inside`, `stop_detail`, the
 /// strategy names, and `fallbacks`: for each law the number of updates at which it used its
