@@ -81,9 +81,9 @@ use crate::registry;
 use crate::rng;
 use crate::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
 use crate::solve::engage::{self, EngageOptions, EngageProblem};
-use crate::solve::shoot::continuation::{self, Family, NaturalOptions};
+use crate::solve::shoot::continuation::{self, NaturalOptions};
 use crate::solve::shoot::newton;
-use crate::solve::shoot::problem::AtTarget;
+use crate::solve::shoot::search::TargetLine;
 use crate::solve::shoot::termination::Meter;
 use crate::solve::shoot::{
     invariants, saddle_index, Budget, ShootOptions, Shooter, SolveError, Target, NX, SADDLE_RULE,
@@ -715,25 +715,6 @@ impl EnvelopeSolution {
     }
 }
 
-/// The target line from a neighbour's start (lambda = 0) to the cell's (lambda = 1).
-struct Line<'a> {
-    shooter: &'a Shooter,
-    target: Target,
-    q0: [f64; NX],
-    dq: [f64; NX],
-}
-
-impl<'a> Family<NX> for Line<'a> {
-    type Problem = AtTarget<'a>;
-    fn at(&self, lambda: f64) -> AtTarget<'a> {
-        let mut t = self.target;
-        for k in 0..NX {
-            t.q[k] = self.q0[k] + lambda * self.dq[k];
-        }
-        self.shooter.at(&t)
-    }
-}
-
 /// A cell of a wave and its donors: (bit of the neighbour, its cell, its extremal).
 type WarmJob = (usize, Vec<(usize, usize, CellExtremal)>);
 
@@ -797,7 +778,7 @@ impl EnvelopeProblem {
                     dq[k] = target.q[k] - q0[k];
                 }
                 dq[7] = wrap_angle(dq[7]);
-                let family = Line {
+                let family = TargetLine {
                     shooter: sh,
                     target,
                     q0,

@@ -102,13 +102,13 @@ pub struct Found {
     pub search: Search,
 }
 
-/// The target moved along the line from the start of a guess's own path (lambda = 0) to
-/// the given one (lambda = 1).
-struct TargetLine<'a> {
-    shooter: &'a Shooter,
-    target: Target,
-    q0: [f64; NX],
-    dq: [f64; NX],
+/// The target moved along the line from the start of a guess's own path (or a solved
+/// neighbour's start, in [`crate::study::envelope`]) (lambda = 0) to the given one (lambda = 1).
+pub(crate) struct TargetLine<'a> {
+    pub(crate) shooter: &'a Shooter,
+    pub(crate) target: Target,
+    pub(crate) q0: [f64; NX],
+    pub(crate) dq: [f64; NX],
 }
 
 impl<'a> Family<NX> for TargetLine<'a> {
