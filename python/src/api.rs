@@ -8,10 +8,11 @@ use dogfight_core::solve::backward::{
     self as bw, BackwardOptions, BackwardProblem, BackwardSolution, Record,
 };
 use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem};
+use dogfight_core::solve::open_loop::OpenLoop;
 use dogfight_core::solve::shoot::{
     saddle_index, Extremal, ShootOptions, Shooter, SolveError, SADDLE_RULE,
 };
-use dogfight_core::strategy::{open_loop::OpenLoop, Strategy};
+use dogfight_core::strategy::Strategy;
 use dogfight_core::{Error as CoreError, Flight, GameParams, Player, TerminalParams};
 use numpy::PyArray1;
 use pyo3::prelude::*;

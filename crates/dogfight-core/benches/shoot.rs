@@ -20,8 +20,8 @@ use dogfight_core::game::THESIS_RUNS;
 use dogfight_core::model::Standard;
 use dogfight_core::solve::backward::{solve, BackwardOptions, BackwardProblem, Record};
 use dogfight_core::solve::engage::{simulate, EngageOptions, EngageProblem};
+use dogfight_core::solve::optimal::Optimal;
 use dogfight_core::solve::shoot::{shifted, ShootOptions, Shooter};
-use dogfight_core::strategy::optimal::Optimal;
 use dogfight_core::{GameParams, TerminalParams};
 
 fn start(model: &Standard, run: usize, duration: f64) -> [[f64; 6]; 2] {

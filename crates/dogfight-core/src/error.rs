@@ -36,7 +36,7 @@ pub enum Error {
         player: Player,
     },
     /// A strategy that cannot be built from its name alone: it replays a backward solution
-    /// (`open-loop`; build [`crate::strategy::open_loop::OpenLoop`] from the solution).
+    /// (`open-loop`; build [`crate::solve::open_loop::OpenLoop`] from the solution).
     #[error("{field}: strategy '{strategy}' replays a backward solution and is built from one, not by name")]
     NeedsPath {
         /// The setting that named the strategy, e.g. `pursuer`.

@@ -35,6 +35,7 @@
 pub use crate::error::Error;
 pub use crate::flight::Flight;
 pub use crate::game::{TerminalParams, TerminalState, THESIS_RUNS};
+pub use crate::kind::escape::EscapeLaw;
 pub use crate::kind::{classify, reduce, Class, KindParams, Reduced};
 pub use crate::model::{
     AnyModel, Control, Lift, Model, ModelKind, SpeedsFrom, Standard, Vectogram, ZeroG,
@@ -50,11 +51,10 @@ pub use crate::solve::backward::{
 };
 pub use crate::solve::engage::{EngageOptions, EngageProblem, EngageSolution, Outcome, Update};
 pub use crate::solve::limits::Limits;
+pub use crate::solve::open_loop::OpenLoop;
+pub use crate::solve::optimal::Optimal;
 pub use crate::solve::shoot::{saddle_index, Budget, Extremal, ShootOptions, Shooter, SolveError};
 pub use crate::strategy::app_b::RangeAcceleration;
-pub use crate::strategy::escape::EscapeLaw;
-pub use crate::strategy::open_loop::OpenLoop;
-pub use crate::strategy::optimal::Optimal;
 pub use crate::strategy::pseudo::{Pseudo, Variant};
 pub use crate::strategy::pure_pursuit::{PurePursuit, PurePursuitForce};
 pub use crate::strategy::vectogram::VectogramLaw;

@@ -19,9 +19,9 @@
 //! assert!(registry::standard_law("vectogram", "pursuer").is_err()); // does not fit
 //! ```
 
+use crate::kind::escape::EscapeLaw;
 use crate::model::{ModelKind, Standard, Vectogram, ZeroG};
-use crate::strategy::escape::EscapeLaw;
-use crate::strategy::optimal::Optimal;
+use crate::solve::optimal::Optimal;
 use crate::strategy::pseudo::{Pseudo, Variant};
 use crate::strategy::pure_pursuit::{PurePursuit, PurePursuitForce};
 use crate::strategy::vectogram::VectogramLaw;
@@ -38,7 +38,7 @@ pub struct Entry {
     /// What it does, with the thesis equations.
     pub description: &'static str,
     /// Whether it replays a backward solution and so cannot be built from a name alone
-    /// ([`Error::NeedsPath`]; build [`crate::strategy::open_loop::OpenLoop`] directly).
+    /// ([`Error::NeedsPath`]; build [`crate::solve::open_loop::OpenLoop`] directly).
     pub needs_path: bool,
 }
 
@@ -170,7 +170,7 @@ pub fn check_fits(name: &str, model: ModelKind, field: &str) -> Result<(), Error
 }
 
 /// A feedback law of the standard model by name (`open-loop` gives [`Error::NeedsPath`]:
-/// build [`crate::strategy::open_loop::OpenLoop`] directly). `field` names the setting in
+/// build [`crate::solve::open_loop::OpenLoop`] directly). `field` names the setting in
 /// errors.
 pub fn standard_law(name: &str, field: &str) -> Result<Box<dyn Strategy<Standard, 6>>, Error> {
     check_fits(name, ModelKind::Standard, field)?;

@@ -12,7 +12,7 @@ use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Rec
 use dogfight_core::solve::engage::{
     simulate, EngageOptions, EngageProblem, EngageSolution, Outcome,
 };
-use dogfight_core::strategy::open_loop::OpenLoop;
+use dogfight_core::solve::open_loop::OpenLoop;
 use dogfight_core::strategy::pseudo::{Pseudo, Variant};
 use dogfight_core::strategy::pure_pursuit::PurePursuitForce;
 use dogfight_core::strategy::vectogram::VectogramLaw;

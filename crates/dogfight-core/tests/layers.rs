@@ -116,3 +116,44 @@ fn the_base_layer_imports_nothing_above_it_and_has_no_cycle() {
     assert!(g["model"].contains("player") && g["game"].contains("flight"));
     assert!(!g["game"].contains("model") && !g["error"].contains("game"));
 }
+
+/// The modules ordered so that each imports only earlier ones, or the cycle that prevents it.
+fn order(g: &BTreeMap<String, BTreeSet<String>>) -> Result<Vec<String>, String> {
+    let mut placed: Vec<String> = vec![];
+    while placed.len() < g.len() {
+        let next = g
+            .iter()
+            .find(|(m, deps)| !placed.contains(m) && deps.iter().all(|d| placed.contains(d)));
+        match next {
+            Some((m, _)) => placed.push(m.clone()),
+            None => {
+                let rest: BTreeMap<_, _> = g.iter().filter(|(m, _)| !placed.contains(m)).collect();
+                return Err(format!("import cycle among {rest:?}"));
+            }
+        }
+    }
+    Ok(placed)
+}
+
+#[test]
+fn the_whole_crate_has_no_import_cycle_and_strategies_sit_below_the_solvers() {
+    let g = graph(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
+    let placed = order(&g).unwrap_or_else(|e| panic!("{e}"));
+    let at = |m: &str| placed.iter().position(|p| p == m).unwrap();
+    // The strategy trait and the closed-form laws are below the solvers that play them; the
+    // laws built on solvers (optimal, open loop) are in solve, the escape law in kind.
+    for upper in [
+        "solve", "kind", "study", "sweep", "episode", "registry", "problem",
+    ] {
+        assert!(
+            !g["strategy"].contains(upper),
+            "strategy imports {upper}: {:?}",
+            g["strategy"]
+        );
+    }
+    assert!(at("strategy") < at("solve") && at("solve") < at("kind") && at("kind") < at("study"));
+    // The ordering test can fail: a cycle is reported.
+    let mut cyclic = g.clone();
+    cyclic.get_mut("geom").unwrap().insert("study".into());
+    assert!(order(&cyclic).is_err());
+}

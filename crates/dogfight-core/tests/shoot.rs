@@ -341,7 +341,7 @@ fn impossible_starts_give_classified_answers_quickly() {
 #[test]
 fn optimal_vs_optimal_captures_at_the_solved_time() {
     use dogfight_core::solve::engage::{simulate, EngageOptions, EngageProblem, Outcome};
-    use dogfight_core::strategy::optimal::Optimal;
+    use dogfight_core::solve::optimal::Optimal;
     let shooter = Shooter::new(model(), 5000.0, ShootOptions::default()).unwrap();
     for (run, s) in THESIS_RUNS.iter().enumerate() {
         let start = start_of(*s, 10.0);
@@ -486,7 +486,7 @@ fn reply_fields_match_finite_differences() {
 
 /// One player's open-loop reply with its bank angle perturbed by sum_k c_k sin(k pi t / T).
 struct BankPerturbed {
-    inner: dogfight_core::strategy::open_loop::OpenLoop<Standard, 6>,
+    inner: dogfight_core::solve::open_loop::OpenLoop<Standard, 6>,
     c: Vec<f64>,
     duration: f64,
 }
@@ -515,7 +515,7 @@ impl dogfight_core::strategy::Strategy<Standard, 6> for BankPerturbed {
 /// against the opponent's unperturbed open-loop control, both from the extremal (S, T).
 fn perturbed_capture(s: &[f64; 7], duration: f64, who: Player, c: &[f64]) -> f64 {
     use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem};
-    use dogfight_core::strategy::open_loop::OpenLoop;
+    use dogfight_core::solve::open_loop::OpenLoop;
     use dogfight_core::strategy::Strategy;
     let tight = dogfight_core::ode::Options {
         rtol: 1e-11,

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use dogfight_core::solve::backward::{self, BackwardProblem};
 use dogfight_core::solve::engage::{self, EngageOptions, EngageProblem, EngageSolution};
-use dogfight_core::strategy::open_loop::OpenLoop;
+use dogfight_core::solve::open_loop::OpenLoop;
 use dogfight_core::with_model;
 use dogfight_io::acmi::Track;
 use dogfight_io::initial::read_initial;

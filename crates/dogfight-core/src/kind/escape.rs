@@ -17,7 +17,9 @@
 
 use super::{KindParams, Reduced};
 use crate::geom::{axpy, cross, dot, norm, unit};
+use crate::model::{Direction, Vectogram};
 use crate::quartic::{real_roots, time_to_go};
+use crate::strategy::{Decision, Diagnostics, Observation, Strategy};
 
 /// g(tau) for a reduced state (canonical frame).
 #[inline]
@@ -73,7 +75,7 @@ pub fn most_dangerous_time(p: &KindParams, s: &Reduced) -> (f64, f64) {
 
 /// G = max_{tau >= 0} g(tau), ft: the capture margin. Positive: inside the capture region (the
 /// drift enters the moving sphere by that much); negative: the evader escapes and, pushing
-/// along [`escape_direction`] ([`crate::strategy::escape::EscapeLaw`]), keeps the range above
+/// along [`escape_direction`] ([`crate::kind::escape::EscapeLaw`]), keeps the range above
 /// R + |G| whatever the pursuer does. +inf for D > 0.
 pub fn capture_margin(p: &KindParams, s: &Reduced) -> f64 {
     most_dangerous_time(p, s).1
@@ -121,4 +123,42 @@ pub fn perpendicular(a: &[f64; 3]) -> [f64; 3] {
         [0.0, 0.0, 1.0]
     };
     unit(&cross(a, &k)).unwrap_or([1.0, 0.0, 0.0])
+}
+
+// The law that flies it (`escape` in the registry). It lives beside its mathematics: the
+// strategy layer sits below the game of kind, whose plays use the strategies.
+/// The documented escape strategy (for the evader; symmetric, so it can fly the pursuer
+/// too): push along z^ = (r + v tau)^, with tau the smallest valid root of (6-95) where there
+/// is one (the thesis's law, Eqs 6-96..6-98), and otherwise tau = tau_m, the argmax of g
+/// ([`crate::kind::most_dangerous_time`]). From a capture margin G < 0
+/// ([`crate::kind::capture_margin`]) the range stays above R + |G| against any pursuer
+/// ([`escape_direction`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct EscapeLaw;
+
+impl EscapeLaw {
+    /// The direction for the relative state r, v with R and D ([`escape_direction`]).
+    pub fn direction(r: &[f64; 3], v: &[f64; 3], capture_radius: f64, d: f64) -> [f64; 3] {
+        escape_direction(r, v, capture_radius, d)
+    }
+}
+
+impl Strategy<Vectogram, 6> for EscapeLaw {
+    fn name(&self) -> &'static str {
+        "escape"
+    }
+
+    fn decide(&mut self, obs: &Observation<'_, Vectogram, 6>) -> Decision<Direction> {
+        let (r, v) = obs.relative();
+        let d = obs.model.force[0] - obs.model.force[1];
+        let ttg = time_to_go(r, v, obs.capture_radius, d);
+        Decision {
+            control: Direction(escape_direction(&r, &v, obs.capture_radius, d)),
+            diagnostics: Diagnostics {
+                time_to_go: ttg.value,
+                roots: Some(ttg.roots),
+                fallback: ttg.value.is_none(),
+            },
+        }
+    }
 }

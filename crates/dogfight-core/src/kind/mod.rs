@@ -23,7 +23,7 @@
 //! * the evader's m = z^ at tau_m = argmax_{tau >= 0} g makes G = max_{tau >= 0} g
 //!   non-increasing (Danskin), whatever the pursuer does: if G < 0 the range never falls
 //!   below R + |G| ([`escape_direction`], [`capture_margin`]; the law is
-//!   [`crate::strategy::escape::EscapeLaw`]).
+//!   [`crate::kind::escape::EscapeLaw`]).
 //!
 //! So a start outside the sphere is in the capture region iff the quartic has a **valid
 //! positive root** (tau > 0 with R + D tau^2/2 > 0), and the Value (time to capture) is the
@@ -55,7 +55,7 @@ use crate::geom::{axpy, dot, norm};
 use crate::quartic::{real_roots, Quartic, Roots};
 
 pub use barrier::{double_root_state, DoubleRoot};
-pub use escape::{capture_margin, escape_direction, most_dangerous_time};
+pub use escape::{capture_margin, escape_direction, most_dangerous_time, EscapeLaw};
 
 /// The parameters of the reduced game: R and D = F_P - F_E.
 #[derive(Debug, Clone, Copy, PartialEq)]

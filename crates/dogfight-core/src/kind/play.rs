@@ -9,12 +9,12 @@
 //! over the whole play reported. (The project's [`crate::solve::engage`] stops an
 //! engagement as escaped by the very root criterion under test; this does not.)
 
+use super::escape::EscapeLaw;
 use super::{reduce, KindParams, Reduced};
 use crate::geom::{dot, norm, scale, sub, unit_or};
 use crate::model::{Direction, Vectogram};
 use crate::quartic::real_roots;
 use crate::rng;
-use crate::strategy::escape::EscapeLaw;
 use crate::strategy::{pure_pursuit::PurePursuitForce, vectogram::VectogramLaw};
 use crate::strategy::{Decision, Observation, Strategy};
 use crate::Player;

@@ -4,6 +4,8 @@
 pub mod backward;
 pub mod engage;
 pub mod limits;
+pub mod open_loop;
+pub mod optimal;
 pub mod segments;
 pub mod shoot;
 pub mod stepper;

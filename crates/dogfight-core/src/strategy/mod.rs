@@ -5,13 +5,13 @@
 //! capture radius). It returns a control and, where it has them, diagnostics such as the
 //! vectogram time-to-go and every real root of the quartic (6-95).
 //!
-//! This module holds the trait and its values only; the laws are its submodules, and
-//! [`crate::registry`] builds them by name.
+//! This module holds the trait and its values, and the closed-form laws as its submodules.
+//! The laws built on a solver live above it, beside their solver: the open-loop replay of a
+//! backward path ([`crate::solve::open_loop`]), optimal feedback by re-solving
+//! ([`crate::solve::optimal`]) and the game of kind's escape law ([`crate::kind::escape`]).
+//! [`crate::registry`] builds them all by name.
 
 pub mod app_b;
-pub mod escape;
-pub mod open_loop;
-pub mod optimal;
 pub mod pseudo;
 pub mod pure_pursuit;
 pub mod vectogram;

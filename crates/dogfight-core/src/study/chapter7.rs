@@ -38,7 +38,7 @@ use crate::kind::path::jumps;
 use crate::model::{Control, Model, Standard, Vectogram, ZeroG};
 use crate::solve::backward::{self, BackwardOptions, BackwardProblem, BackwardSolution, Record};
 use crate::solve::engage::{simulate, EngageOptions, EngageProblem, EngageSolution};
-use crate::strategy::open_loop::OpenLoop;
+use crate::solve::open_loop::OpenLoop;
 use crate::strategy::pseudo::{Pseudo, Variant};
 use crate::{GameParams, Player, TerminalParams};
 

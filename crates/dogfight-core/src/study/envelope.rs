@@ -81,6 +81,7 @@ use crate::registry;
 use crate::rng;
 use crate::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
 use crate::solve::engage::{self, EngageOptions, EngageProblem};
+use crate::solve::optimal::Optimal;
 use crate::solve::shoot::continuation::{self, NaturalOptions};
 use crate::solve::shoot::newton;
 use crate::solve::shoot::search::TargetLine;
@@ -88,7 +89,6 @@ use crate::solve::shoot::termination::Meter;
 use crate::solve::shoot::{
     invariants, saddle_index, Budget, ShootOptions, Shooter, SolveError, Target, NX, SADDLE_RULE,
 };
-use crate::strategy::optimal::Optimal;
 use crate::{GameParams, Player};
 
 /// Most points on one axis.

@@ -26,9 +26,9 @@ use super::map;
 use crate::game::THESIS_RUNS;
 use crate::model::{Lift, Standard};
 use crate::solve::engage::{self, EngageOptions, EngageProblem, Outcome};
+use crate::solve::optimal::Optimal;
 use crate::solve::shoot::jacobi::Conjugate;
 use crate::solve::shoot::{saddle_index, Extremal, Method, Shooter, Verification, SADDLE_RULE};
-use crate::strategy::optimal::Optimal;
 use crate::strategy::pseudo::{Pseudo, Variant};
 use crate::strategy::Strategy;
 

@@ -4,11 +4,11 @@
 use super::vectogram::vectogram_pair;
 use super::R;
 use dogfight_core::geom::sub;
+use dogfight_core::kind::escape::EscapeLaw;
 use dogfight_core::kind::play::{play, roster, PlayOptions};
 use dogfight_core::kind::{capture_margin, classify_class, reduce, KindParams};
 use dogfight_core::model::{Flight, Vectogram};
 use dogfight_core::solve::engage::{simulate, EngageOptions, EngageProblem, Outcome};
-use dogfight_core::strategy::escape::EscapeLaw;
 use dogfight_core::strategy::pure_pursuit::PurePursuitForce;
 use dogfight_core::strategy::vectogram::VectogramLaw;
 use dogfight_core::strategy::Strategy;

@@ -1,5 +1,6 @@
-//! Tests of the feedback laws (`src/strategy/`), one module per law, each checking the law
-//! against what the thesis says it does, computed independently of the law's code.
+//! Tests of the feedback laws, one module per law (`src/strategy/`, and for the laws built on a
+//! solver or on the game of kind `src/solve/open_loop.rs` and `src/kind/escape.rs`), each
+//! checking the law against what the thesis says it does, computed independently of its code.
 
 #[path = "../common/mod.rs"]
 mod common;

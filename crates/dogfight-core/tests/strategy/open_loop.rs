@@ -6,7 +6,7 @@ use super::standard;
 use dogfight_core::game::THESIS_RUNS;
 use dogfight_core::model::{Control, Lift};
 use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record};
-use dogfight_core::strategy::open_loop::OpenLoop;
+use dogfight_core::solve::open_loop::OpenLoop;
 use dogfight_core::strategy::{Observation, Strategy};
 use dogfight_core::{Player, TerminalParams};
 

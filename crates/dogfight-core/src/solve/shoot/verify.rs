@@ -6,7 +6,7 @@ use serde::Serialize;
 use crate::linalg::det;
 use crate::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
 use crate::solve::engage::{self, EngageOptions, EngageProblem};
-use crate::strategy::open_loop::OpenLoop;
+use crate::solve::open_loop::OpenLoop;
 
 use super::problem::{invariants, wrap, Var, NX};
 use super::{Extremal, Shooter, SolveError};

@@ -13,10 +13,10 @@
 //! cold solve is then retried only every [`Optimal::COLD_RETRY`] s (warm attempts from the
 //! last extremal at every update).
 
-use super::pseudo::{Pseudo, Variant};
-use super::{Decision, Diagnostics, Observation, Strategy};
 use crate::model::{Lift, Standard};
 use crate::solve::shoot::{shifted, Extremal, ShootOptions, Shooter};
+use crate::strategy::pseudo::{Pseudo, Variant};
+use crate::strategy::{Decision, Diagnostics, Observation, Strategy};
 
 /// Counters of an [`Optimal`] law's updates.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]

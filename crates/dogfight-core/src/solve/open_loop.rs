@@ -4,10 +4,10 @@
 //! exact rates (the minimax system's right-hand side), so the replay is accurate to the
 //! integrator's tolerance for samples a few hundredths of a second apart.
 
-use super::{Decision, Observation, Strategy};
 use crate::model::Model;
 use crate::ode::OdeSystem;
 use crate::solve::backward::{Augmented, BackwardSolution, MinimaxSystem};
+use crate::strategy::{Decision, Observation, Strategy};
 
 /// `open-loop`: replays the controls of a backward path. Forward time t = 0 is the path's
 /// start (t_f - duration); after t_f the terminal controls are held.
