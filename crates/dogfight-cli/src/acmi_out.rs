@@ -58,7 +58,7 @@ impl AcmiArgs {
 
 /// Writes `tracks` as an ACMI recording to `path` with the reference point `opts`.
 pub fn write_acmi(path: &Path, opts: &AcmiOptions, tracks: &[Track], title: &str) -> Result<()> {
-    write_file("--acmi", path, |w| {
+    Ok(write_file("--acmi", path, |w| {
         acmi::write_acmi(w, tracks, title, TRACK_SPACING_FT, opts)
-    })
+    })?)
 }

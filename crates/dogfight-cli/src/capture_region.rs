@@ -204,7 +204,7 @@ pub fn run(a: CaptureRegionArgs) -> Result<()> {
             a.offsets.len()
         )));
     }
-    crate::figures::prepare(&a.out)?;
+    dogfight_io::files::prepare_dir("--out", &a.out).map_err(crate::error::CliError::from)?;
     let p = KindParams::from_forces(a.radius, f[0], f[1]).map_err(usage)?;
     let region = capture_region::region(&RegionConfig {
         forces: f,
@@ -255,7 +255,7 @@ pub fn run(a: CaptureRegionArgs) -> Result<()> {
         "summary.json",
         serde_json::to_string_pretty(&summary)?.into_bytes(),
     ));
-    crate::figures::write(&a.out, &files)?;
+    dogfight_io::report::write_files(&a.out, &files)?;
     println!(
         "F_P = {}, F_E = {}, D = {} ft/s^2, R = {} ft",
         f[0], f[1], p.d, a.radius

@@ -57,6 +57,16 @@ impl From<anyhow::Error> for CliError {
     }
 }
 
+/// A refused output is bad input (exit 2); a failed write, a failure while running (exit 1).
+impl From<dogfight_io::files::FileError> for CliError {
+    fn from(e: dogfight_io::files::FileError) -> CliError {
+        match e {
+            dogfight_io::files::FileError::Refused(m) => CliError::Usage(m),
+            failed => CliError::Failure(failed.into()),
+        }
+    }
+}
+
 impl From<serde_json::Error> for CliError {
     fn from(e: serde_json::Error) -> CliError {
         CliError::Failure(e.into())

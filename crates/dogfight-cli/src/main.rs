@@ -11,8 +11,6 @@ mod acmi_out;
 mod capture_region;
 mod cmd;
 mod error;
-mod figures;
-mod outputs;
 mod reproduce;
 mod solve_cmd;
 
@@ -100,18 +98,18 @@ fn dispatch(command: Command) -> Result<(), CliError> {
                 .iter()
                 .map(|p| ("--scenario", p.as_path()))
                 .collect();
-            outputs::check(&inputs, &a.out.files())?;
+            dogfight_io::files::check(&inputs, &a.out.files())?;
             cmd::backward::run(&job, &a.out).map(drop)
         }
         Command::Runs(a) => cmd::runs::run(&a, &a.jobs()?),
         Command::Simulate(a) => {
             let job = a.job()?;
-            outputs::check(&[("--initial", a.initial.as_path())], &a.out.files())?;
+            dogfight_io::files::check(&[("--initial", a.initial.as_path())], &a.out.files())?;
             cmd::simulate::run(&job, &a.out, a.fallback_columns)
         }
         Command::Plot(a) => {
             let job = a.job()?;
-            outputs::check(
+            dogfight_io::files::check(
                 &[("FILE", job.file.as_path())],
                 &[("--out", job.out.as_path())],
             )?;

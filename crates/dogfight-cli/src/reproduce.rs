@@ -34,9 +34,9 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
     a.acmi.options()?;
     // The outputs, checked before the work (a directory, writable; the recording a file).
     if let Some(p) = &a.acmi.acmi {
-        crate::outputs::writable("--acmi", p)?;
+        dogfight_io::files::writable("--acmi", p).map_err(crate::error::CliError::from)?;
     }
-    crate::figures::prepare(&a.out)?;
+    dogfight_io::files::prepare_dir("--out", &a.out).map_err(crate::error::CliError::from)?;
     let clock = Instant::now();
     let params = GameParams::default();
     let r = params.capture_radius;
@@ -63,7 +63,7 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
         total_seconds: clock.elapsed().as_secs_f64(),
     };
     let files = report::files(&rep, &prov, true)?;
-    crate::figures::write(&a.out, &files)?;
+    dogfight_io::report::write_files(&a.out, &files)?;
     let tracks: Vec<Track> = ch7
         .runs
         .iter()

@@ -166,7 +166,7 @@ impl Common {
         if let Some(p) = &job.output.parquet {
             outputs.push(("--out", p));
         }
-        crate::outputs::check(&inputs, &outputs)
+        Ok(dogfight_io::files::check(&inputs, &outputs)?)
     }
 }
 
