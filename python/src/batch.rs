@@ -205,6 +205,17 @@ fn capture_region<'py>(
     let p = KindParams::from_forces(radius, fp, fe).map_err(err)?;
     let ax = |name: &str, a: (f64, f64, usize)| Axis::new(name, a.0, a.1, a.2).map_err(err);
     let (ra, va, ta) = (ax("rho", rho)?, ax("v_r", v_r)?, ax("v_t", v_t)?);
+    // rho > 0, v_t >= 0 and a bounded number of cells (counted without overflow), named as
+    // this function's arguments.
+    let axes = [ra, va, ta];
+    dogfight_core::study::capture_region::check_axes(&axes).map_err(|e| {
+        err(e.with_field_name(|f| match f {
+            "grid.rho" => "rho".into(),
+            "grid.vr" => "v_r".into(),
+            "grid.vt" => "v_t".into(),
+            other => other.replace("grid", "rho, v_r, v_t"),
+        }))
+    })?;
     let n = ra.n * va.n * ta.n;
     let cells = par_map(py, n, None, |k| {
         let (i, j, l) = (k / (va.n * ta.n), (k / ta.n) % va.n, k % ta.n);

@@ -108,6 +108,11 @@ def test_batch_and_region_errors_name_the_argument():
         dogfight.capture_region(run=1, v_r=(10.0, 0.0, 5))
     with pytest.raises(dogfight.Error, match="^run: must be 1, 2, 3 or 4"):
         dogfight.capture_region(run=7)
+    # The grid's size is bounded before anything is allocated.
+    with pytest.raises(dogfight.Error, match="^rho, v_r, v_t: 8000000000 starts is more than"):
+        dogfight.capture_region(run=1, rho=(6e3, 1e4, 2000), v_r=(-1e3, 0, 2000), v_t=(0, 1e3, 2000))
+    with pytest.raises(dogfight.Error, match="^rho: must be positive"):
+        dogfight.capture_region(run=1, rho=(0.0, 1e4, 3))
 
 
 def test_not_usable_rows_are_reported_as_the_sweep_does():

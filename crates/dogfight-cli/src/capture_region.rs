@@ -2,19 +2,20 @@
 //! (`dogfight_core::study::capture_region`, docs/GAME_OF_KIND.md) over a grid of reduced
 //! starts (rho, v_r, v_t), with the barrier and jump surfaces in closed form, pictures, the
 //! Ch. VII pseudo-law engagements of Runs 2 and 3 in these coordinates, and verification by
-//! play; rendered by `dogfight_io::report::kind`.
+//! play; validated by `dogfight_io::region`, rendered by `dogfight_io::report::kind`.
 
 use std::path::PathBuf;
 
 use anyhow::Result;
-use dogfight_core::kind::{Axis, KindParams};
 use dogfight_core::model::Standard;
-use dogfight_core::study::capture_region::{self, run_forces, RegionConfig};
+use dogfight_core::study::capture_region;
 use dogfight_core::study::chapter7;
 use dogfight_core::GameParams;
+use dogfight_io::region::RegionFlags;
 use dogfight_io::report::kind;
 use dogfight_io::report::File;
 
+use crate::error::CliError;
 use crate::usage;
 
 /// Arguments of `capture-region`.
@@ -69,96 +70,6 @@ pub struct CaptureRegionArgs {
     out: PathBuf,
 }
 
-/// The default F_E of --ratio: the evader of Runs 1-3.
-fn default_fe() -> f64 {
-    run_forces(&GameParams::default(), 0)[1]
-}
-
-fn forces(a: &CaptureRegionArgs) -> Result<[f64; 2]> {
-    let params = GameParams::default();
-    let f = match (a.fp, a.fe, a.ratio, a.run) {
-        (None, None, None, Some(n)) => {
-            if !(1..=4).contains(&n) {
-                return Err(usage(format!("--run: must be 1, 2, 3 or 4, got {n}")));
-            }
-            run_forces(&params, n - 1)
-        }
-        (Some(fp), Some(fe), None, None) => [fp, fe],
-        (None, fe, Some(k), None) => {
-            if !(k.is_finite() && k > 0.0) {
-                return Err(usage(format!(
-                    "--ratio: must be a positive number, got {k}"
-                )));
-            }
-            let fe = fe.unwrap_or_else(default_fe);
-            [k * fe, fe]
-        }
-        (None, None, None, None) => {
-            return Err(usage(
-                "give the forces: --fp F --fe F, --ratio K [--fe F], or --run N",
-            ))
-        }
-        _ => {
-            return Err(usage(
-                "give exactly one of: --fp with --fe, --ratio (optionally with --fe), --run",
-            ))
-        }
-    };
-    Ok(f)
-}
-
-fn parse_grid(spec: &str) -> Result<[Axis; 3]> {
-    let parts: Vec<&str> = spec.split(',').collect();
-    if parts.len() != 3 {
-        return Err(usage(format!(
-            "--grid: '{spec}' is not RHO,VR,VT (each MIN:MAX:N or one value)"
-        )));
-    }
-    let rho = Axis::parse("grid.rho", parts[0]).map_err(usage)?;
-    let vr = Axis::parse("grid.vr", parts[1]).map_err(usage)?;
-    let vt = Axis::parse("grid.vt", parts[2]).map_err(usage)?;
-    if rho.min <= 0.0 {
-        return Err(usage(format!(
-            "grid.rho: must be positive, got {}",
-            rho.min
-        )));
-    }
-    if vt.min < 0.0 {
-        return Err(usage(format!(
-            "grid.vt: the transverse speed is |v - v_r r^| >= 0, got {}",
-            vt.min
-        )));
-    }
-    let cells = (rho.n as u64)
-        .checked_mul(vr.n as u64)
-        .and_then(|c| c.checked_mul(vt.n as u64));
-    match cells {
-        Some(c) if c <= MAX_CELLS => {}
-        _ => {
-            let shown = cells.map_or_else(
-                || format!("{} x {} x {}", rho.n, vr.n, vt.n),
-                |c| c.to_string(),
-            );
-            return Err(usage(format!(
-                "--grid: {shown} starts is more than {MAX_CELLS}; split the rho range over \
-                 several runs"
-            )));
-        }
-    }
-    Ok([rho, vr, vt])
-}
-
-/// The most starts of one `--grid` (each is held, with its roots, until the files are written).
-const MAX_CELLS: u64 = 2_000_000;
-/// `--dt` of the plays: its range, s.
-const DT_RANGE: (f64, f64) = (1e-3, 1.0);
-/// The most `--verify` starts per side and range.
-const MAX_VERIFY: usize = 100;
-/// The most starts verified by play in one run.
-const MAX_CHECKS: u64 = 2000;
-/// The most `--offsets`.
-const MAX_OFFSETS: usize = 10;
-
 /// The runs whose pseudo-law engagements are drawn in reduced coordinates (1-based).
 const OVERLAY_RUNS: [usize; 2] = [2, 3];
 /// Nodes of the `--level-set` grid (rho, v_r, v_t).
@@ -166,54 +77,21 @@ const LEVEL_SET_NODES: [usize; 3] = [41, 81, 41];
 
 /// Runs `capture-region`.
 pub fn run(a: CaptureRegionArgs) -> Result<()> {
-    let f = forces(&a)?;
-    let axes = parse_grid(&a.grid)?;
-    let (lo, hi) = DT_RANGE;
-    if !(a.dt.is_finite() && a.dt >= lo && a.dt <= hi) {
-        return Err(usage(format!(
-            "--dt: must be between {lo} and {hi} s (the plays' control update interval), got {}",
-            dogfight_core::error::num(a.dt)
-        )));
-    }
-    if a.verify > MAX_VERIFY {
-        return Err(usage(format!(
-            "--verify: at most {MAX_VERIFY} starts per side and range, got {}",
-            a.verify
-        )));
-    }
-    if a.offsets.len() > MAX_OFFSETS {
-        return Err(usage(format!(
-            "--offsets: at most {MAX_OFFSETS} offsets, got {}",
-            a.offsets.len()
-        )));
-    }
-    if a.offsets.iter().any(|o| !(o.is_finite() && *o > 0.0)) {
-        return Err(usage("--offsets: every offset must be a positive number"));
-    }
-    // Starts verified by play: up to this many per range, side and offset.
-    let checks = (axes[0].n as u64)
-        .saturating_mul(a.verify as u64)
-        .saturating_mul(a.offsets.len() as u64)
-        .saturating_mul(2);
-    if checks > MAX_CHECKS {
-        return Err(usage(format!(
-            "--verify: {} ranges x {} starts x {} offsets x 2 sides = {checks} verification \
-             starts, more than {MAX_CHECKS}; use fewer (--verify 0 skips the plays)",
-            axes[0].n,
-            a.verify,
-            a.offsets.len()
-        )));
-    }
-    dogfight_io::files::prepare_dir("--out", &a.out).map_err(crate::error::CliError::from)?;
-    let p = KindParams::from_forces(a.radius, f[0], f[1]).map_err(usage)?;
-    let region = capture_region::region(&RegionConfig {
-        forces: f,
+    let cfg = RegionFlags {
+        fp: a.fp,
+        fe: a.fe,
+        ratio: a.ratio,
+        run: a.run,
         radius: a.radius,
-        axes,
-        per_rho: a.verify,
+        grid: a.grid.clone(),
+        verify: a.verify,
         offsets: a.offsets.clone(),
         dt: a.dt,
-    })?;
+    }
+    .resolve()
+    .map_err(usage)?;
+    dogfight_io::files::prepare_dir("--out", &a.out).map_err(CliError::from)?;
+    let region = capture_region::region(&cfg)?;
     // The Ch. VII engagements, with the thesis's parameters whatever the forces above.
     let params = GameParams::default();
     let flights = OVERLAY_RUNS
@@ -227,7 +105,7 @@ pub fn run(a: CaptureRegionArgs) -> Result<()> {
     let mut pictures = kind::region_files("", &region, png, &mut files)?;
     pictures.extend(kind::overlay_files("", &overlay, png, &mut files)?);
     let level = a.level_set.then(|| {
-        let [ra, va, ta] = &axes;
+        let [ra, va, ta] = &cfg.axes;
         capture_region::level_set(
             &region,
             ra.max.max(2.0 * a.radius),
@@ -244,34 +122,14 @@ pub fn run(a: CaptureRegionArgs) -> Result<()> {
     }
     let mut listed = pictures.clone();
     listed.extend(["classification.csv", "surfaces.csv", "verify.csv"].map(String::from));
-    let summary = kind::summary_json(
-        &region,
-        &a.grid,
-        &overlay,
-        level.as_ref().map(|(ag, _)| ag),
-        &listed,
-    );
+    let agreement = level.as_ref().map(|(ag, _)| ag);
+    let summary = kind::summary_json(&region, &a.grid, &overlay, agreement, &listed);
     files.push(File::new(
         "summary.json",
         serde_json::to_string_pretty(&summary)?.into_bytes(),
     ));
     dogfight_io::report::write_files(&a.out, &files)?;
-    println!(
-        "F_P = {}, F_E = {}, D = {} ft/s^2, R = {} ft",
-        f[0], f[1], p.d, a.radius
-    );
-    for (c, n) in region.counts.all() {
-        if n > 0 {
-            println!("  {:<9} {n}", c.name());
-        }
-    }
-    println!(
-        "verification: {}",
-        kind::verify_text(&region.verification, p.d)
-    );
-    if let Some((ag, _)) = &level {
-        println!("{}", kind::agreement_text(ag));
-    }
+    print!("{}", kind::console_summary(&region, agreement));
     eprintln!(
         "wrote classification.csv, surfaces.csv, verify.csv, summary.json and {} pictures under {}",
         pictures.len(),

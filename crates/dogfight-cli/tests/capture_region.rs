@@ -133,7 +133,7 @@ fn bad_input_is_one_line_exit_2() {
     assert_bad_input(&with(&["--fp", "inf", "--fe", "100"]), "fp");
     assert_bad_input(&with(&["--ratio", "-1"]), "--ratio");
     assert_bad_input(&with(&["--run", "7"]), "--run");
-    assert_bad_input(&with(&[]), "give the forces");
+    assert_bad_input(&with(&[]), "forces: give --fp F --fe F");
     assert_bad_input(&with(&["--fp", "100", "--ratio", "2"]), "exactly one");
     assert_bad_input(
         &with(&["--run", "1", "--grid", "9000:6000:5,-1000:0:5,0:100:5"]),

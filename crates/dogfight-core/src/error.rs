@@ -57,6 +57,18 @@ impl Error {
             reason: reason.into(),
         }
     }
+
+    /// The same error with its field named as a front end's user knows it (`dt` -> `--dt`
+    /// on the command line); other errors unchanged.
+    pub fn with_field_name(self, name: impl Fn(&str) -> String) -> Self {
+        match self {
+            Error::InvalidField { field, reason } => Error::InvalidField {
+                field: name(&field),
+                reason,
+            },
+            other => other,
+        }
+    }
 }
 
 /// Checks that `value` is finite.

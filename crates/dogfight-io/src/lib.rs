@@ -11,6 +11,7 @@ pub mod input;
 pub mod markup;
 pub mod output;
 pub mod plot;
+pub mod region;
 pub mod report;
 pub mod scenario;
 pub mod style;

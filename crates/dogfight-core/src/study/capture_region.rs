@@ -72,6 +72,114 @@ pub struct RegionConfig {
     pub dt: f64,
 }
 
+/// The most starts of one grid (each is held, with its roots, until it is rendered).
+pub const MAX_CELLS: u64 = 2_000_000;
+/// The range of the plays' update interval `dt`, s.
+pub const DT_RANGE: (f64, f64) = (1e-3, 1.0);
+/// The most surface points verified by play per side and range (`verify`).
+pub const MAX_VERIFY: usize = 100;
+/// The most starts verified by play in one region.
+pub const MAX_CHECKS: u64 = 2000;
+/// The most `offsets`.
+pub const MAX_OFFSETS: usize = 10;
+
+/// Checks a grid of reduced starts (field `grid`, axes `grid.rho`, `grid.vr`, `grid.vt`):
+/// rho > 0, v_t >= 0 and at most [`MAX_CELLS`] starts (counted without overflow).
+pub fn check_axes(axes: &[Axis; 3]) -> Result<(), Error> {
+    let [rho, vr, vt] = axes;
+    if rho.min <= 0.0 {
+        return Err(Error::field(
+            "grid.rho",
+            format!("must be positive, got {}", crate::error::num(rho.min)),
+        ));
+    }
+    if vt.min < 0.0 {
+        return Err(Error::field(
+            "grid.vt",
+            format!(
+                "the transverse speed is |v - v_r r^| >= 0, got {}",
+                crate::error::num(vt.min)
+            ),
+        ));
+    }
+    let cells = (rho.n as u64)
+        .checked_mul(vr.n as u64)
+        .and_then(|c| c.checked_mul(vt.n as u64));
+    match cells {
+        Some(c) if c <= MAX_CELLS => Ok(()),
+        _ => {
+            let shown = cells.map_or_else(
+                || format!("{} x {} x {}", rho.n, vr.n, vt.n),
+                |c| c.to_string(),
+            );
+            Err(Error::field(
+                "grid",
+                format!(
+                    "{shown} starts is more than {MAX_CELLS}; split the rho range over several runs"
+                ),
+            ))
+        }
+    }
+}
+
+impl RegionConfig {
+    /// Checks every field before any work (fields `forces`, `radius`, `grid`, `dt`,
+    /// `verify`, `offsets`); [`region`] calls it.
+    pub fn validate(&self) -> Result<(), Error> {
+        KindParams::from_forces(self.radius, self.forces[0], self.forces[1])?;
+        check_axes(&self.axes)?;
+        let (lo, hi) = DT_RANGE;
+        if !(self.dt.is_finite() && self.dt >= lo && self.dt <= hi) {
+            return Err(Error::field(
+                "dt",
+                format!(
+                    "must be between {lo} and {hi} s (the plays' control update interval), got {}",
+                    crate::error::num(self.dt)
+                ),
+            ));
+        }
+        if self.per_rho > MAX_VERIFY {
+            return Err(Error::field(
+                "verify",
+                format!(
+                    "at most {MAX_VERIFY} starts per side and range, got {}",
+                    self.per_rho
+                ),
+            ));
+        }
+        if self.offsets.len() > MAX_OFFSETS {
+            return Err(Error::field(
+                "offsets",
+                format!("at most {MAX_OFFSETS} offsets, got {}", self.offsets.len()),
+            ));
+        }
+        if self.offsets.iter().any(|o| !(o.is_finite() && *o > 0.0)) {
+            return Err(Error::field(
+                "offsets",
+                "every offset must be a positive number",
+            ));
+        }
+        // Starts verified by play: up to this many per range, side and offset.
+        let checks = (self.axes[0].n as u64)
+            .saturating_mul(self.per_rho as u64)
+            .saturating_mul(self.offsets.len() as u64)
+            .saturating_mul(2);
+        if checks > MAX_CHECKS {
+            return Err(Error::field(
+                "verify",
+                format!(
+                    "{} ranges x {} starts x {} offsets x 2 sides = {checks} verification \
+                     starts, more than {MAX_CHECKS}; use fewer (0 skips the plays)",
+                    self.axes[0].n,
+                    self.per_rho,
+                    self.offsets.len()
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// Starts per class.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 pub struct ClassCounts {
@@ -187,6 +295,7 @@ impl Region {
 
 /// Classifies every start of the grid and verifies the surfaces by play.
 pub fn region(cfg: &RegionConfig) -> Result<Region, Error> {
+    cfg.validate()?;
     let p = KindParams::from_forces(cfg.radius, cfg.forces[0], cfg.forces[1])?;
     let [ra, va, ta] = &cfg.axes;
     let rhos: Vec<f64> = ra.values().collect();

@@ -56,6 +56,33 @@ pub fn verify_text(v: &Verification, d: f64) -> String {
     s
 }
 
+/// What `capture-region` prints: the forces, D and R, the count of each class present, the
+/// verification and (when run) the level set's agreement, one line each.
+pub fn console_summary(
+    region: &dogfight_core::study::capture_region::Region,
+    level: Option<&LevelSetAgreement>,
+) -> String {
+    let f = region.forces;
+    let mut s = format!(
+        "F_P = {}, F_E = {}, D = {} ft/s^2, R = {} ft\n",
+        f[0], f[1], region.d, region.radius
+    );
+    for (c, n) in region.counts.all() {
+        if n > 0 {
+            let _ = writeln!(s, "  {:<9} {n}", c.name());
+        }
+    }
+    let _ = writeln!(
+        s,
+        "verification: {}",
+        verify_text(&region.verification, region.d)
+    );
+    if let Some(a) = level {
+        let _ = writeln!(s, "{}", agreement_text(a));
+    }
+    s
+}
+
 /// The level-set agreement in one sentence.
 pub fn agreement_text(a: &LevelSetAgreement) -> String {
     format!(
