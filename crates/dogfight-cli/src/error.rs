@@ -8,9 +8,7 @@ use std::fmt;
 pub enum CliError {
     /// Bad input: a flag, a file or a value out of range (exit 2).
     Usage(String),
-    /// The command ran and printed its answer, and there is none (exit 1). For `solve`, which
-    /// still has its own type until it moves to `cmd/`.
-    #[allow(dead_code)]
+    /// The command ran and printed its answer, and there is none (exit 1): `solve`.
     NoSolution(String),
     /// Something failed while running, e.g. writing a file (exit 1).
     Failure(anyhow::Error),
@@ -74,7 +72,7 @@ impl From<serde_json::Error> for CliError {
 }
 
 /// A usage error as an `anyhow::Error`, for the commands that still return `anyhow::Result`
-/// (`reproduce`, `solve`, `capture-region`); to go once they return [`Result`].
+/// (`reproduce`, `capture-region`); to go once they return [`Result`].
 pub(crate) fn usage(e: impl fmt::Display) -> anyhow::Error {
     anyhow::Error::new(CliError::usage(e))
 }

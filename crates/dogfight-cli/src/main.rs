@@ -119,6 +119,6 @@ fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Envelope(a) => cmd::envelope::run(&a),
         Command::Reproduce(a) => Ok(reproduce::run(a)?),
         Command::CaptureRegion(a) => Ok(capture_region::run(a)?),
-        Command::Solve(a) => Ok(solve_cmd::run(a)?),
+        Command::Solve(a) => solve_cmd::run(a),
     }
 }

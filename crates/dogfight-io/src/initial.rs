@@ -237,8 +237,8 @@ pub struct SolveJob {
     pub flights: [Flight; 2],
     /// Domain limits of the paths.
     pub limits: Limits,
-    /// `--max-time`, s (positive, finite).
-    pub max_time: Option<f64>,
+    /// `--deadline`: the optional wall-clock guard, s (positive, finite; at most an hour).
+    pub deadline: Option<f64>,
     /// `--max-iterations` (at least 1).
     pub max_iterations: Option<usize>,
 }
@@ -363,10 +363,10 @@ impl Initial {
         self.scenario.check()?;
         let params = self.scenario.params_with(o);
         params.validate()?;
-        if let Some(t) = o.max_time.filter(|t| !(t.is_finite() && *t > 0.0)) {
+        if let Some(t) = o.deadline.filter(|t| !(t.is_finite() && *t > 0.0)) {
             return Err(Error::field(
-                "max_time",
-                format!("must be positive, got {t}"),
+                "deadline",
+                format!("must be positive, got {}", dogfight_core::error::num(t)),
             ));
         }
         if o.max_iterations == Some(0) {
@@ -376,7 +376,7 @@ impl Initial {
             params,
             flights: self.flights,
             limits: self.scenario.backward_options().limits,
-            max_time: o.max_time,
+            deadline: o.deadline.map(|t| t.min(3600.0)),
             max_iterations: o.max_iterations,
         })
     }

@@ -14,6 +14,7 @@ pub mod plot;
 pub mod region;
 pub mod report;
 pub mod scenario;
+pub mod solve;
 pub mod style;
 pub mod sweep;
 pub mod table;

@@ -269,6 +269,8 @@ pub struct Overrides {
     pub fallback: Option<String>,
     /// `--max-iterations` of `solve`.
     pub max_iterations: Option<usize>,
+    /// `--deadline` of `solve`: an optional wall-clock guard, s.
+    pub deadline: Option<f64>,
     /// `--ranges FILE` of a sweep.
     pub ranges: Option<PathBuf>,
     /// `--shard i/n` of a sweep.
