@@ -8,11 +8,9 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod acmi_out;
-mod capture_region;
 mod cmd;
 mod error;
 mod reproduce;
-mod solve_cmd;
 
 /// The usage-error shim of the commands that still return `anyhow::Result`.
 pub(crate) use error::usage;
@@ -45,10 +43,10 @@ enum Command {
     Plot(cmd::plot::PlotArgs),
     /// The game of kind of the vectogram model: capture region over (rho, v_r, v_t), the
     /// barrier and jump surfaces of Eq. 6-95, pictures, and verification by play.
-    CaptureRegion(capture_region::CaptureRegionArgs),
+    CaptureRegion(cmd::capture_region::CaptureRegionArgs),
     /// The open-loop minimax trajectory (standard model) from an initial state of both
     /// aircraft: S1..S7 and T by shooting, verified, with failures classified.
-    Solve(solve_cmd::SolveArgs),
+    Solve(cmd::solve::SolveArgs),
     /// Engagement envelope: the standard model's Value (minimax capture time) over a 2-D
     /// slice of starts, classed, compared with laws and the vectogram model, verified.
     Envelope(cmd::envelope::EnvelopeArgs),
@@ -118,7 +116,7 @@ fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Sweep(c) => cmd::sweep::run(&c),
         Command::Envelope(a) => cmd::envelope::run(&a),
         Command::Reproduce(a) => Ok(reproduce::run(a)?),
-        Command::CaptureRegion(a) => Ok(capture_region::run(a)?),
-        Command::Solve(a) => solve_cmd::run(a),
+        Command::CaptureRegion(a) => Ok(cmd::capture_region::run(a)?),
+        Command::Solve(a) => cmd::solve::run(a),
     }
 }

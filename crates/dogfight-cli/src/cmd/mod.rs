@@ -2,10 +2,12 @@
 //! into a job once, runs it and writes the results.
 
 pub mod backward;
+pub mod capture_region;
 pub mod envelope;
 pub mod plot;
 pub mod runs;
 pub mod simulate;
+pub mod solve;
 pub mod sweep;
 
 use std::path::{Path, PathBuf};

@@ -6,20 +6,15 @@ use std::io::IsTerminal;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use dogfight_core::model::{AnyModel, SpeedsFrom, Standard};
-use dogfight_core::solve::engage::{self, EngageProblem, EngageSolution};
-use dogfight_core::sweep::{self, BackwardSummary, Draw};
-use dogfight_core::{with_model, Flight};
 use dogfight_io::sweep::{
-    design, fill, law_pairs, pair_stats, summary_table, EngageStarts, FileStart, Journal,
-    SweepError,
+    design, fill, law_pairs, pair_stats, summary_table, EngageStarts, Journal, SweepError,
 };
-use dogfight_io::table::{self, BackwardSweepRow};
+use dogfight_io::table;
 use dogfight_io::{Overrides, SweepJob};
 use serde::Serialize;
 use serde_json::{json, Value};
 
-use crate::cmd::{laws_help, laws_long_help, Laws};
+use crate::cmd::{laws_help, laws_long_help};
 use crate::error::{CliError, Result};
 
 #[derive(clap::Subcommand)]
@@ -192,13 +187,7 @@ fn run_sweep<R: Serialize + Default + serde::de::DeserializeOwned>(
     let identity = job.identity(command, &header, extra);
     let rows = job.shard.rows(len);
     let path = &output.journal;
-    // A row on --resume is valid when it reads back as R and writes back to its own bytes.
-    let valid = |line: &str| {
-        let text = format!("{header}\n{line}\n");
-        let mut rd = csv::Reader::from_reader(text.as_bytes());
-        let back: Option<R> = rd.deserialize().next().and_then(|r| r.ok());
-        back.is_some_and(|r| table::line(&r) == line)
-    };
+    let valid = |line: &str| dogfight_io::sweep::valid_line::<R>(&header, line);
     let mut journal =
         Journal::open_checked(path, &header, identity, rows.clone(), job.resume, &valid)
             .map_err(running)?;
@@ -245,22 +234,6 @@ where
     Ok(())
 }
 
-/// One backward summary; the model's zero-g speeds and vectogram forces come from the row's
-/// terminal state, as in `dogfight backward`.
-fn summarise(job: &SweepJob, draw: Draw, duration: f64) -> BackwardSummary {
-    let r = job.params.capture_radius;
-    let model = match draw {
-        Draw::Usable(t) => job
-            .model
-            .build(&job.params, SpeedsFrom::Terminal(&t.terminal_state(r))),
-        // Not integrated: `backward_summary` reports the draw without using a model.
-        Draw::NotUsable(_) | Draw::NoUsableDraw => AnyModel::Standard(Standard::new(&job.params)),
-    };
-    with_model!(model, m => {
-        sweep::backward_summary(|_| m.clone(), draw, r, duration, &job.options)
-    })
-}
-
 fn backward(a: &BackwardSweepArgs) -> Result<()> {
     let job = &a.common.job(Overrides::default())?;
     a.common.check_files(job, None)?;
@@ -272,14 +245,13 @@ fn backward(a: &BackwardSweepArgs) -> Result<()> {
         )));
     }
     let d = design(a.grid.as_deref(), job.random, job.seed).map_err(CliError::usage)?;
-    let r = job.params.capture_radius;
     let extra = json!({ "grid": a.grid, "duration": duration });
     run_sweep(
         job,
         "sweep backward",
         extra,
         d.len(),
-        |i| BackwardSweepRow::new(i, &summarise(job, d.draw(&job.ranges, i, r), duration)),
+        |i| job.backward_row(&d, i, duration),
         |journal, rows, fresh| {
             eprintln!(
                 "wrote rows {}..{} of {} ({fresh} this run) to {}",
@@ -315,50 +287,11 @@ fn engage(a: &EngageSweepArgs) -> Result<()> {
         "pairs": pairs, "from": a.from.as_ref().map(|p| p.display().to_string()),
         "durations": a.durations, "dt": opts.dt, "max_time": opts.max_time,
     });
-    let np = pairs.len() as u64;
-    let r = job.params.capture_radius;
-    let row = |k: u64| {
-        let (i, (pn, en)) = (k / np, &pairs[(k % np) as usize]);
-        let start = match &starts {
-            EngageStarts::Backward { design, lo, hi } => {
-                let draw = design.draw(&job.ranges, i, r);
-                let t = sweep::uniform_for_row(job.seed, i, *lo, *hi);
-                &FileStart::from(&summarise(job, draw, t))
-            }
-            EngageStarts::File(v) => &v[i as usize],
-        };
-        let mut row = start.row(k, i, pn, en);
-        match start.flights {
-            None => row.outcome = "no_start".into(),
-            // The zero-g speeds and vectogram forces of an engagement are the start's.
-            Some(f) => with_model!(job.model.build(&job.params, SpeedsFrom::Start(&f)), m => {
-                match play(m, f, job, [pn, en]) {
-                    Ok(sol) => row.set_flown(&sol),
-                    Err(why) => row.outcome = why,
-                }
-            }),
-        }
-        row
-    };
+    let row = |k: u64| job.engage_row(k, &pairs, &starts);
     let len = starts.len() * pairs.len() as u64;
     run_sweep(job, "sweep engage", extra, len, row, |journal, _, _| {
         let stats = pair_stats(journal, &pairs).map_err(anyhow::Error::from)?;
         print!("{}", summary_table(&pairs, &stats));
         Ok(())
     })
-}
-
-/// One engagement of the laws `names` from `f`, or why it was not flown.
-fn play<const N: usize, M: Laws<N>>(
-    model: M,
-    f: [Flight; 2],
-    job: &SweepJob,
-    names: [&str; 2],
-) -> std::result::Result<EngageSolution<N>, String> {
-    let problem = EngageProblem::new(model, f, job.params.capture_radius, job.engage)
-        .map_err(|_| "invalid_start".to_string())?;
-    let mut p = M::law(names[0], "pursuer").map_err(|e| e.to_string())?;
-    let mut e = M::law(names[1], "evader").map_err(|e| e.to_string())?;
-    // A row needs no path: constant memory whatever max_time / dt.
-    Ok(engage::simulate_summary(&problem, p.as_mut(), e.as_mut()))
 }

@@ -32,6 +32,9 @@ use crate::scenario::{Overrides, Scenario};
 mod engage;
 #[cfg(feature = "parquet")]
 mod parquet;
+mod rows;
+
+pub use rows::valid_line;
 
 pub use engage::{
     law_pairs, pair_stats, read_starts, summary_table, EngageStarts, FileStart, PairStats,
