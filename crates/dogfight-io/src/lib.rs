@@ -10,6 +10,7 @@ pub mod initial;
 pub mod input;
 pub mod markup;
 pub mod output;
+pub mod overrides;
 pub mod plot;
 pub mod region;
 pub mod report;
