@@ -418,3 +418,57 @@ fn standard_fused_minimax_rates_match_composition() {
         }
     }
 }
+
+/// `dynamics_held` (the control prepared once for an interval) gives `dynamics`'s values bit
+/// for bit, for every model, so that the engagements that use it are unchanged.
+#[test]
+fn held_dynamics_equal_the_dynamics_bit_for_bit() {
+    fn check<const N: usize, M: Model<N>>(
+        m: &M,
+        rng: &mut Rng,
+        state: impl Fn(&mut Rng) -> [f64; N],
+        control: impl Fn(&mut Rng, Player) -> M::Control,
+    ) {
+        for _ in 0..500 {
+            for who in Player::BOTH {
+                let x = state(rng);
+                let u = control(rng, who);
+                let (a, b) = (
+                    m.dynamics(who, &x, &u),
+                    m.dynamics_held(who, &x, &m.hold(&u)),
+                );
+                assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{x:?} {u:?}");
+            }
+        }
+    }
+    let p = params();
+    let mut rng = Rng::new(11);
+    check(&Standard::new(&p), &mut rng, standard_state, |r, who| {
+        lift(r, p.aircraft(who).cl_max)
+    });
+    let z = ZeroG::new([p.pursuer, p.evader], [1200.0, 1100.0]);
+    check(
+        &z,
+        &mut rng,
+        |r| {
+            let s = standard_state(r);
+            [s[0], s[1], s[2], s[4], s[5]]
+        },
+        |r, who| lift(r, p.aircraft(who).cl_max),
+    );
+    let v = Vectogram::new([250.0, 180.0]);
+    check(
+        &v,
+        &mut rng,
+        |r| standard_state(r),
+        |r, _| {
+            let d = [
+                r.uniform(-1.0, 1.0),
+                r.uniform(-1.0, 1.0),
+                r.uniform(-1.0, 1.0),
+            ];
+            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            Direction(d.map(|c| c / n))
+        },
+    );
+}

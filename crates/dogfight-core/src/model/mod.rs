@@ -48,6 +48,18 @@ pub struct Lift {
     pub mu: f64,
 }
 
+/// A lift held over an interval, as the dynamics use it: C_L and the bank angle's sine and
+/// cosine, computed once ([`Model::hold`]) instead of at every evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HeldLift {
+    /// C_L, signed.
+    pub cl: f64,
+    /// sin mu.
+    pub sin_mu: f64,
+    /// cos mu.
+    pub cos_mu: f64,
+}
+
 impl From<Lift> for Control {
     fn from(u: Lift) -> Control {
         Control::Lift { cl: u.cl, mu: u.mu }
@@ -76,6 +88,16 @@ pub trait Model<const N: usize>: Clone + Send + Sync {
 
     /// State rate f(x, u) of `who` (the state equations of the model).
     fn dynamics(&self, who: Player, x: &[f64; N], u: &Self::Control) -> [f64; N];
+
+    /// A control in the form the dynamics use while it is held over an interval (what does
+    /// not depend on the state, computed once: the bank angle's sine and cosine).
+    type Held: Copy + Send + Sync;
+
+    /// `u` prepared for [`Model::dynamics_held`].
+    fn hold(&self, u: &Self::Control) -> Self::Held;
+
+    /// [`Model::dynamics`] under a held control: the same values, bit for bit.
+    fn dynamics_held(&self, who: Player, x: &[f64; N], u: &Self::Held) -> [f64; N];
 
     /// The player's part of the Hamiltonian, H_P = lambda_P . f_P or H_E = lambda_E . f_E
     /// (Appendix A, Eq. A-5). H = 1 + H_P + H_E.

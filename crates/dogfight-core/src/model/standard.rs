@@ -12,7 +12,7 @@
 //! trajectory than glibc's `sincos`, which is a third of the right-hand side's
 //! instructions (BENCHMARKS.md).
 
-use super::{check_flight, lift_from_direction_of, Flight, Kinematics, Lift, Model};
+use super::{check_flight, lift_from_direction_of, Flight, HeldLift, Kinematics, Lift, Model};
 use crate::ad::Real;
 use crate::geom::velocity;
 use crate::params::{Aircraft, GameParams};
@@ -92,11 +92,16 @@ impl Standard {
     /// Eqs (3-14)..(3-19) at the lift (C_L, mu).
     #[inline]
     fn dynamics_of<R: Real>(&self, who: Player, x: &[R; 6], (cl, mu): (R, R)) -> [R; 6] {
+        self.dynamics_trig(who, x, cl, mu.sin_cos())
+    }
+
+    /// [`Standard::dynamics_of`] with the bank angle's (sine, cosine) given.
+    #[inline]
+    fn dynamics_trig<R: Real>(&self, who: Player, x: &[R; 6], cl: R, (sm, cm): (R, R)) -> [R; 6] {
         let a = self.ac(who);
         let (v, gamma, chi) = (x[3], x[4], x[5]);
         let (sg, cg) = gamma.sin_cos();
         let (sc, cc) = chi.sin_cos();
-        let (sm, cm) = mu.sin_cos();
         let lift = v * a.k_d * cl;
         [
             v * cg * cc,
@@ -222,6 +227,24 @@ impl Model<6> for Standard {
     #[inline]
     fn dynamics(&self, who: Player, x: &[f64; 6], u: &Lift) -> [f64; 6] {
         self.dynamics_of(who, x, (u.cl, u.mu))
+    }
+
+    type Held = HeldLift;
+
+    #[inline]
+    fn hold(&self, u: &Lift) -> HeldLift {
+        // The sine and cosine of the dynamics (the `Real` of f64: libm's).
+        let (sin_mu, cos_mu) = Real::sin_cos(u.mu);
+        HeldLift {
+            cl: u.cl,
+            sin_mu,
+            cos_mu,
+        }
+    }
+
+    #[inline]
+    fn dynamics_held(&self, who: Player, x: &[f64; 6], u: &HeldLift) -> [f64; 6] {
+        self.dynamics_trig(who, x, u.cl, (u.sin_mu, u.cos_mu))
     }
 
     /// Eqs (4-45)..(4-50) (with the misprints of (4-48) corrected: the g cos gamma / V^2 and

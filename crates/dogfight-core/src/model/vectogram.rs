@@ -33,6 +33,18 @@ impl Model<6> for Vectogram {
         [x[3], x[4], x[5], f * l[0], f * l[1], f * l[2]]
     }
 
+    type Held = Direction;
+
+    #[inline]
+    fn hold(&self, u: &Direction) -> Direction {
+        *u
+    }
+
+    #[inline]
+    fn dynamics_held(&self, who: Player, x: &[f64; 6], u: &Direction) -> [f64; 6] {
+        self.dynamics(who, x, u)
+    }
+
     /// Eqs (6-34)..(6-45).
     #[inline]
     fn costate_rate(&self, _who: Player, _x: &[f64; 6], l: &[f64; 6], _u: &Direction) -> [f64; 6] {

@@ -3,7 +3,7 @@
 //! linear in C_L, so the lift is bang-bang on its switching function (Eqs 5-22..5-25) with a
 //! possible singular arc C_L = 0 (Eq. 5-50).
 
-use super::{check_flight, lift_from_direction, Flight, Kinematics, Lift, Model};
+use super::{check_flight, lift_from_direction, Flight, HeldLift, Kinematics, Lift, Model};
 use crate::geom::velocity;
 use crate::params::Aircraft;
 use crate::player::Player;
@@ -37,11 +37,28 @@ impl Model<5> for ZeroG {
     /// Eqs (3-20)..(3-24) (Eq. 5-6 without the stray "L_p").
     #[inline]
     fn dynamics(&self, who: Player, x: &[f64; 5], u: &Lift) -> [f64; 5] {
+        self.dynamics_held(who, x, &self.hold(u))
+    }
+
+    type Held = HeldLift;
+
+    #[inline]
+    fn hold(&self, u: &Lift) -> HeldLift {
+        let (sin_mu, cos_mu) = u.mu.sin_cos();
+        HeldLift {
+            cl: u.cl,
+            sin_mu,
+            cos_mu,
+        }
+    }
+
+    #[inline]
+    fn dynamics_held(&self, who: Player, x: &[f64; 5], u: &HeldLift) -> [f64; 5] {
         let a = &self.aircraft[who.index()];
         let v = self.speed[who.index()];
         let (sg, cg) = x[3].sin_cos();
         let (sc, cc) = x[4].sin_cos();
-        let (sm, cm) = u.mu.sin_cos();
+        let (sm, cm) = (u.sin_mu, u.cos_mu);
         let lift = a.k_d * v * u.cl;
         [v * cg * cc, v * cg * sc, v * sg, lift * cm, lift * sm / cg]
     }

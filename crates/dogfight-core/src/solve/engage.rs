@@ -331,7 +331,7 @@ fn observe<'a, M: Model<N>, const N: usize>(
 struct Flyer<'a, 'b, M: Model<N>, const N: usize> {
     model: &'a M,
     capture_radius: f64,
-    held: [Option<M::Control>; 2],
+    held: [Option<M::Held>; 2],
     laws: [&'b mut dyn Strategy<M, N>; 2],
 }
 
@@ -340,14 +340,14 @@ impl<M: Model<N>, const N: usize> OdeSystem<Pair<N>> for Flyer<'_, '_, M, N> {
     fn rhs(&mut self, t: f64, y: &Pair<N>, dy: &mut Pair<N>) {
         for who in Player::BOTH {
             let i = who.index();
-            let u = match self.held[i] {
-                Some(u) => u,
+            dy[i] = match &self.held[i] {
+                Some(u) => self.model.dynamics_held(who, &y[i], u),
                 None => {
                     let obs = observe(self.model, t, who, y, self.capture_radius);
-                    self.laws[i].decide(&obs).control
+                    let u = self.laws[i].decide(&obs).control;
+                    self.model.dynamics(who, &y[i], &u)
                 }
             };
-            dy[i] = self.model.dynamics(who, &y[i], &u);
         }
     }
 }
@@ -466,7 +466,7 @@ fn fly<M: Model<N>, const N: usize>(
             let i = who.index();
             let obs = observe(m, t, who, y, big_r);
             let d = flyer.laws[i].decide(&obs);
-            flyer.held[i] = (!flyer.laws[i].is_open_loop()).then_some(d.control);
+            flyer.held[i] = (!flyer.laws[i].is_open_loop()).then(|| flyer.model.hold(&d.control));
             controls[i] = d.control.into();
             diagnostics[i] = d.diagnostics;
         }

@@ -70,7 +70,7 @@ impl End {
 /// Both aircraft under held controls.
 struct Held<'a, M: Model<N>, const N: usize> {
     model: &'a M,
-    controls: [M::Control; 2],
+    controls: [M::Held; 2],
 }
 
 impl<M: Model<N>, const N: usize> OdeSystem<Pair<N>> for Held<'_, M, N> {
@@ -78,7 +78,7 @@ impl<M: Model<N>, const N: usize> OdeSystem<Pair<N>> for Held<'_, M, N> {
     fn rhs(&mut self, _t: f64, y: &Pair<N>, dy: &mut Pair<N>) {
         for who in Player::BOTH {
             let i = who.index();
-            dy[i] = self.model.dynamics(who, &y[i], &self.controls[i]);
+            dy[i] = self.model.dynamics_held(who, &y[i], &self.controls[i]);
         }
     }
 }
@@ -276,7 +276,10 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             }
             last_h = Some((s.t() - s.t_prev()).abs());
         };
-        let mut sys = Held { model, controls };
+        let mut sys = Held {
+            model,
+            controls: controls.map(|u| model.hold(&u)),
+        };
         let result = ode::integrate(
             &mut sys,
             self.t,
