@@ -472,3 +472,25 @@ fn held_dynamics_equal_the_dynamics_bit_for_bit() {
         },
     );
 }
+
+/// Every model's state starts with the position: `relative_position` (no kinematics) is the
+/// position part of `relative`, bit for bit.
+#[test]
+fn relative_position_is_the_position_part_of_relative() {
+    use dogfight_core::model::{relative, relative_position};
+    let p = params();
+    let (s, z, v) = (
+        Standard::new(&p),
+        ZeroG::new([p.pursuer, p.evader], [1200.0, 1100.0]),
+        Vectogram::new([250.0, 180.0]),
+    );
+    let mut rng = Rng::new(12);
+    for _ in 0..200 {
+        let (a, b) = (standard_state(&mut rng), standard_state(&mut rng));
+        assert_eq!(relative(&s, &a, &b).0, relative_position(&a, &b));
+        assert_eq!(relative(&v, &a, &b).0, relative_position(&a, &b));
+        let cut = |x: [f64; 6]| [x[0], x[1], x[2], x[4], x[5]];
+        let (a, b) = (cut(a), cut(b));
+        assert_eq!(relative(&z, &a, &b).0, relative_position(&a, &b));
+    }
+}

@@ -320,6 +320,14 @@ impl LiftModel<5> for ZeroG {
     }
 }
 
+/// The evader's position relative to the pursuer's, r_E - r_P: every model's state starts
+/// with the position (x, y, z), so no kinematics (and no trigonometry) is needed. The same
+/// values as the first part of [`relative`].
+#[inline]
+pub fn relative_position<const N: usize>(xp: &[f64; N], xe: &[f64; N]) -> [f64; 3] {
+    sub(&[xe[0], xe[1], xe[2]], &[xp[0], xp[1], xp[2]])
+}
+
 /// Relative position r = r_E - r_P and velocity v = v_E - v_P (Eqs 6-73, 6-74) of the
 /// pursuer's state `xp` and the evader's `xe`.
 #[inline]

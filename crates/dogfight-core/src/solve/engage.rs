@@ -304,8 +304,8 @@ fn relative<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>) -> ([f64; 3], [f64;
     crate::model::relative(m, &y[0], &y[1])
 }
 
-fn range<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>) -> f64 {
-    let (r, _) = relative(m, y);
+fn range<M: Model<N>, const N: usize>(_m: &M, y: &Pair<N>) -> f64 {
+    let r = crate::model::relative_position(&y[0], &y[1]);
     dot(&r, &r).sqrt()
 }
 
@@ -546,12 +546,19 @@ fn fly<M: Model<N>, const N: usize>(
             .collect();
         let (mut min_r, mut min_t) = (sol.min_range, sol.min_range_time);
         let mut last_h = None;
+        // r . v at the end of the last step, the start of the next (computed once per point).
+        let mut last_rv: Option<(f64, f64)> = None;
         let mut on_step = |s: &mut StepView<'_, Pair<N>, Flyer<'_, '_, M, N>>| {
             let rv = |_t: f64, y: &Pair<N>| {
                 let (r, v) = relative(m, y);
                 dot(&r, &v)
             };
-            let (ga, gb) = (rv(s.t_prev(), s.y_prev()), rv(s.t(), s.y()));
+            let ga = match last_rv {
+                Some((t, g)) if t == s.t_prev() => g,
+                _ => rv(s.t_prev(), s.y_prev()),
+            };
+            let gb = rv(s.t(), s.y());
+            last_rv = Some((s.t(), gb));
             if ga < 0.0 && gb >= 0.0 {
                 let (tr, yr) = s.locate_root(rv, s.t_prev(), ga, s.t(), gb);
                 let rr = range(m, &yr);

@@ -99,7 +99,7 @@ impl<M: Model<N>, const N: usize> Margins<'_, M, N> {
     #[inline]
     fn value(&self, which: usize, t: f64, y: &Pair<N>) -> f64 {
         if self.at.get() != Some((t, *y)) {
-            let (r, _) = crate::model::relative(self.model, &y[0], &y[1]);
+            let r = crate::model::relative_position(&y[0], &y[1]);
             let mut v = [dot(&r, &r) / self.r2 - 1.0; 7];
             for who in Player::BOTH {
                 let m = domain_margins(self.model, who, &y[who.index()], &self.limits);
@@ -257,12 +257,19 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
         };
         let (mut min_r, mut min_t) = (self.min_range, self.min_range_time);
         let mut last_h = None;
+        // r . v at the end of the last step, the start of the next (computed once per point).
+        let mut last_rv: Option<(f64, f64)> = None;
         let mut on_step = |s: &mut StepView<'_, Pair<N>, Held<'_, M, N>>| {
             let rv = |_t: f64, y: &Pair<N>| {
                 let (r, v) = crate::model::relative(model, &y[0], &y[1]);
                 dot(&r, &v)
             };
-            let (ga, gb) = (rv(s.t_prev(), s.y_prev()), rv(s.t(), s.y()));
+            let ga = match last_rv {
+                Some((t, g)) if t == s.t_prev() => g,
+                _ => rv(s.t_prev(), s.y_prev()),
+            };
+            let gb = rv(s.t(), s.y());
+            last_rv = Some((s.t(), gb));
             if ga < 0.0 && gb >= 0.0 {
                 let (tr, yr) = s.locate_root(rv, s.t_prev(), ga, s.t(), gb);
                 let rr = range(model, &yr);
@@ -325,7 +332,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
     }
 }
 
-fn range<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>) -> f64 {
-    let (r, _) = crate::model::relative(m, &y[0], &y[1]);
+fn range<M: Model<N>, const N: usize>(_m: &M, y: &Pair<N>) -> f64 {
+    let r = crate::model::relative_position(&y[0], &y[1]);
     dot(&r, &r).sqrt()
 }
