@@ -82,6 +82,8 @@ struct Slot {
     ended: bool,
     reset: bool,
     error: Option<String>,
+    /// Each learner's observation after the last call, computed in the parallel part.
+    obs: [[f32; OBS]; 2],
 }
 
 struct Batch {
@@ -328,7 +330,15 @@ impl Config {
 }
 
 impl Batch {
+    /// `f` on every engagement (in parallel from [`PARALLEL_FROM`] on), each followed by its
+    /// learners' observations, so that nothing per engagement is left to the serial part.
     fn run(&mut self, f: impl Fn(&Config, usize, &mut Slot) + Sync) {
+        let f = |cfg: &Config, j: usize, s: &mut Slot| {
+            f(cfg, j, s);
+            for (k, who) in cfg.learners.iter().enumerate() {
+                s.obs[k] = cfg.observe(s, *who);
+            }
+        };
         let cfg = &self.cfg;
         if self.slots.len() < PARALLEL_FROM {
             for (j, s) in self.slots.iter_mut().enumerate() {
@@ -769,10 +779,10 @@ impl EnvBatch {
 
 impl EnvBatch {
     fn observations<'py>(&self, py: Python<'py>, b: &Batch) -> PyResult<Bound<'py, PyAny>> {
-        let mut obs = Vec::with_capacity(self.n * self.learners * OBS);
+        let mut obs: Vec<f32> = Vec::with_capacity(self.n * self.learners * OBS);
         for s in &b.slots {
-            for who in &b.cfg.learners {
-                obs.extend(b.cfg.observe(s, *who));
+            for o in &s.obs[..b.cfg.learners.len()] {
+                obs.extend(o);
             }
         }
         let a = PyArray1::from_vec(py, obs);
