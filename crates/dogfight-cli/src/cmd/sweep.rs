@@ -36,8 +36,9 @@ pub enum SweepCommand {
 #[derive(clap::Args, Clone)]
 pub struct Common {
     /// Output CSV (rows in index order; a sidecar FILE.meta.json describes the sweep), or
-    /// FILE.parquet (with the `parquet` feature; the rows are journaled to FILE.parquet.rows.csv
-    /// while the sweep runs and converted when it completes).
+    /// FILE.parquet (with the `parquet` feature; the rows are journaled to
+    /// FILE.parquet.journal.csv while the sweep runs and converted, Snappy-compressed, when it
+    /// completes; the sidecar is FILE.parquet.meta.json).
     #[arg(long)]
     out: PathBuf,
     /// Rows drawn at random on the usable part of the ranges.
@@ -160,9 +161,8 @@ impl Common {
         if let Some(p) = from {
             inputs.push(("--from", p));
         }
-        let meta = dogfight_io::sweep::meta_path(&job.output.journal);
         let mut outputs: Vec<(&str, &Path)> = vec![("--out", &job.output.journal)];
-        outputs.push(("--out (its sidecar)", &meta));
+        outputs.push(("--out (its sidecar)", &job.output.meta));
         if let Some(p) = &job.output.parquet {
             outputs.push(("--out", p));
         }
@@ -199,9 +199,9 @@ fn run_sweep<R: Serialize + Default + serde::de::DeserializeOwned>(
         let back: Option<R> = rd.deserialize().next().and_then(|r| r.ok());
         back.is_some_and(|r| table::line(&r) == line)
     };
-    let mut journal =
-        Journal::open_checked(path, &header, identity, rows.clone(), job.resume, &valid)
-            .map_err(running)?;
+    let mut journal = output
+        .open(&header, identity, rows.clone(), job.resume, &valid)
+        .map_err(running)?;
     let fresh = rows.end - journal.remaining().start;
     fill_with_progress(&mut journal, job.threads, |i| table::line(&row(i)))?;
     journal.finish().map_err(running)?;

@@ -12,9 +12,18 @@
 //! line, checks the index of the last row, and carries on with the next index: no row is
 //! lost or duplicated, and since every row is a pure function of its index the finished file
 //! is byte for byte the file of an uninterrupted run.
+//!
+//! **A full disk** at any byte is recovered from the same way (every byte goes through a
+//! [`Disk`], so tests fill it after each byte in turn): the sidecar is written to a temporary
+//! file and renamed, so it is either the old one or the new one; the journal holds a prefix
+//! of the rows and perhaps a partial line; a Parquet file is written to a temporary file
+//! and renamed. `--resume` on a disk with room again finishes the same bytes.
+//!
+//! **Parquet** (`--out FILE.parquet`, feature `parquet`): the rows are journaled to
+//! `FILE.parquet.journal.csv` as above (see [`SweepOutput`] for the file names), and the
+//! complete journal is converted a row group at a time, in bounded memory.
 
-use std::fs::{File, OpenOptions};
-use std::io::{self, BufRead, Read, Seek, SeekFrom, Write};
+use std::io;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -29,15 +38,22 @@ use thiserror::Error;
 
 use crate::scenario::{Overrides, Scenario};
 
+mod disk;
 mod engage;
+mod journal;
+mod output;
 #[cfg(feature = "parquet")]
 mod parquet;
+
+pub use disk::{Disk, DiskWriter};
+pub use journal::{fill, meta_path, Journal};
+pub use output::SweepOutput;
 
 pub use engage::{
     law_pairs, pair_stats, read_starts, summary_table, EngageStarts, FileStart, PairStats,
 };
 #[cfg(feature = "parquet")]
-pub use parquet::csv_to_parquet;
+pub use parquet::{csv_to_parquet, journal_to_parquet, ROW_GROUP_ROWS};
 
 /// Errors of sweep inputs and files.
 #[derive(Debug, Error)]
@@ -231,6 +247,13 @@ pub(crate) fn invalid(field: &str, reason: impl Into<String>) -> SweepError {
     }
 }
 
+/// `path` + `.tmp`: where a file is written before it is renamed into place.
+pub(crate) fn tmp_path(path: &Path) -> PathBuf {
+    let mut s = path.as_os_str().to_owned();
+    s.push(".tmp");
+    PathBuf::from(s)
+}
+
 pub(crate) fn io_err(path: &Path, source: io::Error) -> SweepError {
     SweepError::Io {
         path: path.display().to_string(),
@@ -390,387 +413,5 @@ impl Shard {
     pub fn rows(&self, len: u64) -> Range<u64> {
         let at = |k: u64| ((k as u128 * len as u128) / self.count as u128) as u64;
         at(self.index)..at(self.index + 1)
-    }
-}
-
-/// The sidecar file of a sweep output.
-pub fn meta_path(out: &Path) -> PathBuf {
-    let mut s = out.as_os_str().to_owned();
-    s.push(".meta.json");
-    PathBuf::from(s)
-}
-
-/// The output of a sweep, open for appending rows.
-pub struct Journal {
-    file: File,
-    path: PathBuf,
-    rows: Range<u64>,
-    next: u64,
-    identity: Value,
-}
-
-impl Journal {
-    /// Opens `path` for the rows `rows` of the sweep `identity`, with CSV `header` (whose
-    /// first column is `index`). Without `resume` the file must not exist (finished work is
-    /// never overwritten); with it, an existing file of the same sweep is continued after
-    /// every row it holds has been checked (see [`Journal::open_checked`]).
-    pub fn open(
-        path: &Path,
-        header: &str,
-        identity: Value,
-        rows: Range<u64>,
-        resume: bool,
-    ) -> Result<Journal, SweepError> {
-        Self::open_checked(path, header, identity, rows, resume, &|_| true)
-    }
-
-    /// [`Journal::open`], with `valid(line)` telling whether a row's line is one this sweep
-    /// writes (e.g. that it parses as the row type and writes back to the same bytes). On
-    /// `--resume` every complete row is checked: its column count, its index (consecutive
-    /// from the shard's first row) and `valid`. The rows from the first damaged one on are
-    /// dropped, with a warning, and computed again: since every row is a pure function of
-    /// its index, the finished file is still that of an uninterrupted run. The file is read
-    /// a line at a time (constant memory).
-    pub fn open_checked(
-        path: &Path,
-        header: &str,
-        identity: Value,
-        rows: Range<u64>,
-        resume: bool,
-        valid: &dyn Fn(&str) -> bool,
-    ) -> Result<Journal, SweepError> {
-        let meta = meta_path(path);
-        if resume && path.exists() {
-            return Self::reopen(path, header, identity, rows, valid);
-        }
-        if path.exists() {
-            return Err(SweepError::Io {
-                path: path.display().to_string(),
-                source: io::Error::new(
-                    io::ErrorKind::AlreadyExists,
-                    "exists already: --resume continues it, or remove it first",
-                ),
-            });
-        }
-        // The sidecar first: an output never exists without the record of what it is.
-        write_meta(&meta, &identity, false)?;
-        let mut file = OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(path)
-            .map_err(|e| io_err(path, e))?;
-        file.write_all(format!("{header}\n").as_bytes())
-            .and_then(|_| file.flush())
-            .map_err(|e| io_err(path, e))?;
-        Ok(Journal {
-            file,
-            path: path.to_path_buf(),
-            next: rows.start,
-            rows,
-            identity,
-        })
-    }
-
-    fn reopen(
-        path: &Path,
-        header: &str,
-        identity: Value,
-        rows: Range<u64>,
-        valid: &dyn Fn(&str) -> bool,
-    ) -> Result<Journal, SweepError> {
-        let resume_err = |reason: String| SweepError::Resume {
-            path: path.display().to_string(),
-            reason,
-        };
-        let meta = meta_path(path);
-        let stored = match crate::input::read_text(&meta, crate::input::MAX_INPUT_BYTES) {
-            Ok(text) => serde_json::from_str::<Value>(&text)
-                .map_err(|e| resume_err(format!("{} is not valid JSON: {e}", meta.display())))?,
-            // A full disk while the sidecar was first written leaves none (or an empty
-            // one); the header is written after it, so an output holding no row yet is
-            // started again (nothing is lost).
-            Err(e) => {
-                let len = std::fs::metadata(path).map_or(0, |m| m.len());
-                if len <= header.len() as u64 + 1 {
-                    std::fs::remove_file(path).map_err(|e| io_err(path, e))?;
-                    return Self::open_checked(path, header, identity, rows, false, valid);
-                }
-                return Err(resume_err(format!(
-                    "its sidecar {} cannot be read ({e}), so what it holds is unknown",
-                    meta.display()
-                )));
-            }
-        };
-        if stored.get("identity") != Some(&identity) {
-            let what = first_difference(stored.get("identity").unwrap_or(&Value::Null), &identity);
-            return Err(resume_err(format!(
-                "it was written by a different sweep ({what}); use another --out or the same \
-                 options"
-            )));
-        }
-        let mut file = OpenOptions::new()
-            .read(true)
-            .write(true)
-            .open(path)
-            .map_err(|e| io_err(path, e))?;
-        let head = format!("{header}\n");
-        let columns = header.split(',').count();
-        let mut rd = io::BufReader::new(&mut file);
-        let mut line = Vec::new();
-        let n = (&mut rd)
-            .take(head.len() as u64)
-            .read_to_end(&mut line)
-            .map_err(|e| io_err(path, e))?;
-        if line != head.as_bytes() {
-            // Killed before even the header was complete: start again.
-            if head.as_bytes().starts_with(&line) && rd.fill_buf().is_ok_and(|b| b.is_empty()) {
-                drop(rd);
-                file.set_len(0).map_err(|e| io_err(path, e))?;
-                file.seek(SeekFrom::Start(0)).map_err(|e| io_err(path, e))?;
-                file.write_all(head.as_bytes())
-                    .map_err(|e| io_err(path, e))?;
-                return Ok(Journal {
-                    file,
-                    path: path.to_path_buf(),
-                    next: rows.start,
-                    rows,
-                    identity,
-                });
-            }
-            return Err(resume_err("its header is not this sweep's".into()));
-        }
-        // Whole, valid rows only: the first row that is not (a partial last line, or a
-        // damaged one) and everything after it is dropped and computed again.
-        let mut end = n as u64;
-        let mut next = rows.start;
-        let mut damaged = None;
-        loop {
-            line.clear();
-            let k = rd
-                .read_until(b'\n', &mut line)
-                .map_err(|e| io_err(path, e))?;
-            if k == 0 || line.last() != Some(&b'\n') {
-                break;
-            }
-            if next >= rows.end {
-                return Err(resume_err(format!(
-                    "it holds more than the {} rows of this sweep",
-                    rows.end - rows.start
-                )));
-            }
-            let text = std::str::from_utf8(&line[..k - 1]).ok();
-            let ok = text.is_some_and(|t| {
-                let index = t.split(',').next().and_then(|s| s.parse::<u64>().ok());
-                csv_cells(t) == columns && index == Some(next) && valid(t)
-            });
-            if !ok {
-                damaged = Some(next);
-                break;
-            }
-            end += k as u64;
-            next += 1;
-        }
-        drop(rd);
-        if let Some(i) = damaged {
-            eprintln!(
-                "{}: row {i} is damaged; it and the rows after it are computed again",
-                path.display()
-            );
-        }
-        file.set_len(end).map_err(|e| io_err(path, e))?;
-        file.seek(SeekFrom::End(0)).map_err(|e| io_err(path, e))?;
-        Ok(Journal {
-            file,
-            path: path.to_path_buf(),
-            next,
-            rows,
-            identity,
-        })
-    }
-
-    /// The rows still to compute.
-    pub fn remaining(&self) -> Range<u64> {
-        self.next..self.rows.end
-    }
-
-    /// Appends the next `count` rows (`text` = whole lines) and flushes them to the OS.
-    pub fn append(&mut self, text: &str, count: u64) -> Result<(), SweepError> {
-        self.file
-            .write_all(text.as_bytes())
-            .and_then(|_| self.file.flush())
-            .map_err(|e| io_err(&self.path, e))?;
-        self.next += count;
-        Ok(())
-    }
-
-    /// Marks the sweep complete in its sidecar.
-    pub fn finish(self) -> Result<(), SweepError> {
-        self.file.sync_all().map_err(|e| io_err(&self.path, e))?;
-        write_meta(&meta_path(&self.path), &self.identity, true)
-    }
-}
-
-/// The number of cells of one CSV line (quotes respected).
-fn csv_cells(line: &str) -> usize {
-    let mut rd = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .from_reader(line.as_bytes());
-    rd.records()
-        .next()
-        .and_then(Result::ok)
-        .map_or(0, |r| r.len())
-}
-
-fn write_meta(path: &Path, identity: &Value, complete: bool) -> Result<(), SweepError> {
-    let v = serde_json::json!({ "identity": identity, "complete": complete });
-    let tmp = {
-        let mut s = path.as_os_str().to_owned();
-        s.push(".tmp");
-        PathBuf::from(s)
-    };
-    std::fs::write(&tmp, serde_json::to_string_pretty(&v).expect("JSON"))
-        .and_then(|_| std::fs::rename(&tmp, path))
-        .map_err(|e| io_err(path, e))
-}
-
-fn first_difference(a: &Value, b: &Value) -> String {
-    match (a, b) {
-        (Value::Object(x), Value::Object(y)) => {
-            for (k, v) in y {
-                if x.get(k) != Some(v) {
-                    return format!(
-                        "{k}: {} then, {} now",
-                        x.get(k).map_or("absent".to_string(), |v| v.to_string()),
-                        v
-                    );
-                }
-            }
-            "different keys".to_string()
-        }
-        _ => format!("{a} then, {b} now"),
-    }
-}
-
-/// Computes the journal's remaining rows with `row(i)` (one CSV line, no newline) on
-/// `threads` threads, writing them in index order a chunk at a time, and calls `progress`
-/// with the number of rows done after each chunk. Rows are pure functions of their index,
-/// so the file does not depend on `threads`.
-pub fn fill<F>(
-    journal: &mut Journal,
-    threads: usize,
-    chunk: u64,
-    row: F,
-    mut progress: impl FnMut(u64),
-) -> Result<(), SweepError>
-where
-    F: Fn(u64) -> String + Sync,
-{
-    use rayon::prelude::*;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.max(1))
-        .build()
-        .map_err(|e| invalid("--threads", e.to_string()))?;
-    let rest = journal.remaining();
-    let mut at = rest.start;
-    let mut text = String::new();
-    while at < rest.end {
-        let end = (at + chunk.max(1)).min(rest.end);
-        let lines: Vec<String> = pool.install(|| (at..end).into_par_iter().map(&row).collect());
-        text.clear();
-        for l in &lines {
-            text.push_str(l);
-            text.push('\n');
-        }
-        journal.append(&text, end - at)?;
-        progress(end - at);
-        at = end;
-    }
-    Ok(())
-}
-
-/// Where a sweep's rows go: the CSV journal, and the Parquet file it becomes when complete
-/// (`--out FILE.parquet`: the journal is then `FILE.parquet.rows.csv`).
-#[derive(Debug, Clone)]
-pub struct SweepOutput {
-    /// The CSV the rows are appended to.
-    pub journal: PathBuf,
-    /// The Parquet file, if asked for.
-    pub parquet: Option<PathBuf>,
-}
-
-impl SweepOutput {
-    /// Checks, before any work, that `out` can be written: its directory exists, it is not
-    /// finished work (unless `resume`), and Parquet output is built in.
-    pub fn new(out: &Path, resume: bool) -> Result<SweepOutput, SweepError> {
-        let field = format!("--out {}", out.display());
-        let parquet = out.extension().is_some_and(|e| e == "parquet");
-        if parquet && !cfg!(feature = "parquet") {
-            return Err(invalid(
-                &field,
-                "Parquet output needs the `parquet` feature (cargo build --release -p \
-                 dogfight-cli --features parquet); or write CSV",
-            ));
-        }
-        let o = if parquet {
-            let mut j = out.as_os_str().to_owned();
-            j.push(".rows.csv");
-            SweepOutput {
-                journal: PathBuf::from(j),
-                parquet: Some(out.to_path_buf()),
-            }
-        } else {
-            SweepOutput {
-                journal: out.to_path_buf(),
-                parquet: None,
-            }
-        };
-        for p in [Some(&o.journal), o.parquet.as_ref()].into_iter().flatten() {
-            if p.is_dir() {
-                return Err(invalid(&field, "is a directory; give a file name"));
-            }
-            if p.exists() && !p.is_file() {
-                return Err(invalid(
-                    &field,
-                    "is not a regular file (a sweep writes its rows to a file it can resume)",
-                ));
-            }
-        }
-        if o.parquet.as_ref().is_some_and(|p| p.exists()) && !resume {
-            return Err(invalid(&field, "exists already: remove it first"));
-        }
-        let journal = &o.journal;
-        let field = format!("--out {}", journal.display());
-        if let Some(dir) = journal.parent().filter(|d| !d.as_os_str().is_empty()) {
-            if !dir.is_dir() {
-                let why = format!("the directory {} does not exist", dir.display());
-                return Err(invalid(&field, why));
-            }
-        }
-        if journal.exists() && !resume {
-            return Err(invalid(
-                &field,
-                "exists already: --resume continues it, or remove it first",
-            ));
-        }
-        Ok(o)
-    }
-
-    /// True when a Parquet sweep is already complete (nothing to do on `--resume`).
-    pub fn done(&self) -> bool {
-        self.parquet
-            .as_ref()
-            .is_some_and(|p| p.exists() && !self.journal.exists())
-    }
-
-    /// Converts the finished journal to Parquet and removes it, if Parquet was asked for;
-    /// returns the Parquet file.
-    pub fn finish(&self) -> Result<Option<&Path>, SweepError> {
-        #[cfg(feature = "parquet")]
-        if let Some(p) = &self.parquet {
-            csv_to_parquet(&self.journal, p)?;
-            std::fs::remove_file(&self.journal).map_err(|e| io_err(&self.journal, e))?;
-            return Ok(Some(p));
-        }
-        Ok(None)
     }
 }
