@@ -10,6 +10,7 @@ use std::sync::Arc;
 use parquet::basic::Compression;
 use parquet::column::writer::ColumnWriter;
 use parquet::data_type::ByteArray;
+use parquet::errors::ParquetError;
 use parquet::file::properties::WriterProperties;
 use parquet::file::writer::SerializedFileWriter;
 use parquet::schema::parser::parse_message_type;
@@ -115,7 +116,7 @@ pub fn journal_to_parquet(
 ) -> Result<u64, SweepError> {
     let group_rows = group_rows.max(1);
     let tmp = tmp_path(out);
-    let pq = |e: parquet::errors::ParquetError| io_err(out, io::Error::other(e.to_string()));
+    let pq = |e: ParquetError| io_err(out, plain(e));
     let input = File::open(csv_path).map_err(|e| io_err(csv_path, e))?;
     let mut rd = csv::ReaderBuilder::new()
         .has_headers(true)
@@ -177,6 +178,18 @@ pub fn journal_to_parquet(
     file.sync_all().map_err(|e| io_err(&tmp, e))?;
     std::fs::rename(&tmp, out).map_err(|e| io_err(out, e))?;
     Ok(rows)
+}
+
+/// The I/O error inside a Parquet error (a full disk reads "No space left on device", not
+/// "External: ..."), else the Parquet error's text.
+fn plain(e: ParquetError) -> io::Error {
+    match e {
+        ParquetError::External(b) => match b.downcast::<io::Error>() {
+            Ok(io) => *io,
+            Err(b) => io::Error::other(b.to_string()),
+        },
+        other => io::Error::other(other.to_string()),
+    }
 }
 
 /// Writes the buffered cells as one row group, and empties the buffers.
