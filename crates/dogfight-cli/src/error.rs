@@ -38,7 +38,17 @@ impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             CliError::Usage(m) | CliError::NoSolution(m) => f.write_str(m),
-            CliError::Failure(e) => write!(f, "{e:#}"),
+            CliError::Failure(e) => {
+                // The chain, each cause once: an error whose message already shows its cause
+                // (thiserror's "{path}: {source}") is not followed by it again.
+                let mut text = e.to_string();
+                for cause in e.chain().skip(1).map(|c| c.to_string()) {
+                    if !text.contains(&cause) {
+                        text = format!("{text}: {cause}");
+                    }
+                }
+                f.write_str(&text)
+            }
         }
     }
 }
@@ -86,6 +96,22 @@ mod tests {
         let e = CliError::from(anyhow::anyhow!("disk full").context("writing out.csv"));
         assert_eq!(e.exit_code(), 1);
         assert_eq!(e.to_string(), "writing out.csv: disk full");
+        // A message that shows its source already does not repeat it.
+        #[derive(Debug)]
+        struct Shows(std::io::Error);
+        impl fmt::Display for Shows {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                write!(f, "out.csv: {}", self.0)
+            }
+        }
+        impl std::error::Error for Shows {
+            fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+                Some(&self.0)
+            }
+        }
+        let full = std::io::Error::other("No space left on device");
+        let e = CliError::Failure(anyhow::Error::new(Shows(full)).context("--out"));
+        assert_eq!(e.to_string(), "--out: out.csv: No space left on device");
         let e = CliError::from(anyhow::Error::new(CliError::NoSolution(
             "no solution".into(),
         )));
