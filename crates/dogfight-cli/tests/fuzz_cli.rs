@@ -1,7 +1,9 @@
 //! Fuzzing the binary with generated command lines (proptest, stable Rust), each run under a
-//! 3 GiB address-space limit (`ulimit -v`) and a 15 s watchdog: no panic, no abort, no hang,
-//! exit 0, 1 or 2 only, an error is one line, and exit 0 prints no non-finite number
-//! (`null` for a number in JSON, `inf` or `NaN` in text).
+//! 3 GiB address-space limit (`ulimit -v`) and 15 s of CPU (`ulimit -t`; CPU time, so that a
+//! loaded machine fails no run; a 120 s wall-clock watchdog for a run blocked without using
+//! the CPU; a sweep stopped by the limit must have been writing rows): no panic, no abort,
+//! no hang, exit 0, 1 or 2 only, an error is one line, and exit 0 prints no non-finite
+//! number (`null` for a number in JSON, `inf` or `NaN` in text).
 //!
 //! Deterministic: a fixed seed, and `DOGFIGHT_FUZZ_CASES` cases (default 24, a few seconds);
 //! a longer run: `DOGFIGHT_FUZZ_CASES=2000 cargo test --release -p dogfight-cli --test
@@ -141,12 +143,33 @@ fn command_line(dir: String) -> impl Strategy<Value = Vec<String>> {
     ]
 }
 
-/// Runs the binary under the limits; (exit code, stdout, stderr, seconds).
-fn run_limited(args: &[String]) -> (Option<i32>, String, String, f64) {
+/// How a run ended: its exit code (`None` when stopped by a signal), the signal, stdout,
+/// stderr, and wall-clock seconds.
+struct Ran {
+    code: Option<i32>,
+    signal: Option<i32>,
+    out: String,
+    err: String,
+    secs: f64,
+}
+
+/// The CPU seconds a run may use (`ulimit -t`: the kernel stops it with SIGXCPU). CPU time,
+/// not wall-clock time, so that a loaded machine does not fail a run that is not hanging; a
+/// wall-clock watchdog of [`WALL_SECONDS`] still catches a run blocked without using the CPU.
+const CPU_SECONDS: u32 = 15;
+/// See [`CPU_SECONDS`].
+const WALL_SECONDS: u64 = 120;
+
+/// Runs the binary under the limits: 3 GiB of address space, [`CPU_SECONDS`] of CPU, no core
+/// file, [`WALL_SECONDS`] of wall-clock time.
+fn run_limited(args: &[String]) -> Ran {
+    use std::os::unix::process::ExitStatusExt;
     let bin = env!("CARGO_BIN_EXE_dogfight");
     let mut child = Command::new("sh")
         .arg("-c")
-        .arg("ulimit -v 3145728; exec \"$0\" \"$@\"")
+        .arg(format!(
+            "ulimit -v 3145728; ulimit -c 0; ulimit -t {CPU_SECONDS}; exec \"$0\" \"$@\""
+        ))
         .arg(bin)
         .args(args)
         .current_dir(common::workspace())
@@ -159,7 +182,7 @@ fn run_limited(args: &[String]) -> (Option<i32>, String, String, f64) {
         if let Some(s) = child.try_wait().expect("wait") {
             break Some(s);
         }
-        if t0.elapsed() > Duration::from_secs(15) {
+        if t0.elapsed() > Duration::from_secs(WALL_SECONDS) {
             let _ = child.kill();
             let _ = child.wait();
             break None;
@@ -168,17 +191,56 @@ fn run_limited(args: &[String]) -> (Option<i32>, String, String, f64) {
     };
     let out = child.wait_with_output().expect("output");
     let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
-    (
-        status.and_then(|s| s.code()),
-        text(&out.stdout),
-        text(&out.stderr),
-        t0.elapsed().as_secs_f64(),
-    )
+    Ran {
+        code: status.and_then(|s| s.code()),
+        signal: status.map_or(Some(9), |s| s.signal()),
+        out: text(&out.stdout),
+        err: text(&out.stderr),
+        secs: t0.elapsed().as_secs_f64(),
+    }
+}
+
+/// The rows a sweep's `--out` journal holds (0 when it has none).
+fn journal_rows(args: &[String]) -> usize {
+    let out = args.iter().position(|a| a == "--out").map(|i| &args[i + 1]);
+    let Some(out) = out else { return 0 };
+    let journal = match out.ends_with(".parquet") {
+        true => format!("{out}.journal.csv"),
+        false => out.clone(),
+    };
+    let f = std::fs::File::open(journal);
+    let lines = f.map_or(0, |f| {
+        use std::io::BufRead;
+        std::io::BufReader::new(f).split(b'\n').count()
+    });
+    lines.saturating_sub(1)
 }
 
 fn check(args: &[String]) -> Result<(), TestCaseError> {
-    let (code, out, err, secs) = run_limited(args);
-    prop_assert!(secs < 15.0, "{args:?}: over 15 s");
+    let Ran {
+        code,
+        signal,
+        out,
+        err,
+        secs,
+    } = run_limited(args);
+    if signal.is_some() && args[0] == "sweep" {
+        // A sweep of billions of rows is legitimate work, bounded in memory by the address
+        // space limit, and resumable: stopped by the CPU limit, it must have been writing
+        // rows, not hanging.
+        let rows = journal_rows(args);
+        prop_assert!(rows > 0, "{args:?}: {secs:.1} s without writing a row");
+        let out = &args[args.iter().position(|a| a == "--out").expect("--out") + 1];
+        for p in [out.clone(), format!("{out}.journal.csv")] {
+            let _ = std::fs::remove_file(p);
+        }
+        return Ok(());
+    }
+    prop_assert!(
+        signal.is_none(),
+        "{args:?}: stopped by signal {signal:?} after {secs:.1} s (24: over {CPU_SECONDS} s of \
+         CPU; 9: over {WALL_SECONDS} s)"
+    );
     prop_assert!(
         matches!(code, Some(0..=2)),
         "{args:?}: exit {code:?}: {err}"
@@ -274,6 +336,23 @@ fn found_command_lines() {
         ["backward", "--scenario", "/dev/zero"]
             .map(String::from)
             .to_vec(),
+        // 2,000 cases (session 3): legitimate work, not a hang (the other, `sweep backward
+        // --random 4294967296`, is stopped by the CPU limit while writing rows; designs over
+        // 2^40 rows are refused: tests/sweep.rs). Weak forces whose verification plays last
+        // 1,400 s of game time: 7.5 s of CPU here, which a 15 s wall-clock watchdog failed on
+        // a loaded machine.
+        vec![
+            "capture-region".to_string(),
+            "--grid".into(),
+            "6000:30000:2,-3000:1000:5,0:3000:5".into(),
+            "--no-png".into(),
+            "--fp".into(),
+            "12.258".into(),
+            "--fe".into(),
+            "5.823".into(),
+            "--out".into(),
+            out("weak"),
+        ],
     ] {
         check(&args).unwrap();
     }

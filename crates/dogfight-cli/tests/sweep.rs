@@ -312,6 +312,20 @@ fn killed_sweep_resumes_without_loss_or_duplicates() {
     let i = b.iter().position(|s| s == "--seed").unwrap();
     b[i + 1] = "3".into();
     assert_bad_input(&b.iter().map(String::as_str).collect::<Vec<_>>(), "seed");
+    // Named by its path, with both values, no Rust debug output.
+    let mut b = a.clone();
+    let i = b.iter().position(|s| s == "--duration").unwrap();
+    b[i + 1] = "5".into();
+    assert_bad_input(
+        &b.iter().map(String::as_str).collect::<Vec<_>>(),
+        "(extra.duration: 4.0 then, 5.0 now)",
+    );
+    b.extend(["--clmax".into(), "1.2".into()]);
+    b[i + 1] = "4".into();
+    assert_bad_input(
+        &b.iter().map(String::as_str).collect::<Vec<_>>(),
+        "(clmax: not given then, 1.2 now)",
+    );
 }
 
 #[test]
@@ -420,6 +434,12 @@ fn bad_sweep_input_is_refused_before_any_work() {
         ),
         (vec!["--out", o], "--grid SPEC or --random N"),
         (vec!["--random", "0", "--out", o], "--random"),
+        // Found by the fuzz: more rows than indices and strategy pairs can count.
+        (
+            vec!["--random", "1099511627777", "--out", o],
+            "--random: at most 2^40",
+        ),
+        (vec!["--grid", "s1=1048576,s2=1048577", "--out", o], "2^40"),
         (
             vec!["--random", "5", "--duration", "-1", "--out", o],
             "--duration",
@@ -449,6 +469,19 @@ fn bad_sweep_input_is_refused_before_any_work() {
     }
     let se = ["sweep", "engage"];
     let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec![
+                "--pursuer",
+                "pseudo,app-b",
+                "--evader",
+                "pseudo",
+                "--random",
+                "18446744073709551615",
+                "--out",
+                o,
+            ],
+            "--random: at most 2^40",
+        ),
         (
             vec![
                 "--pursuer",

@@ -340,7 +340,8 @@ fn engage(a: &EngageSweepArgs) -> Result<()> {
         }
         row
     };
-    let len = starts.len() * pairs.len() as u64;
+    let len = (starts.len().checked_mul(np))
+        .ok_or_else(|| CliError::usage("starts times strategy pairs: more than 2^64 rows"))?;
     run_sweep(job, "sweep engage", extra, len, row, |journal, _, _| {
         let stats = pair_stats(journal, &pairs).map_err(anyhow::Error::from)?;
         print!("{}", summary_table(&pairs, &stats));

@@ -305,7 +305,10 @@ impl Trajectory {
         }
         for (who, p) in [("pursuer", &pursuer), ("evader", &evader)] {
             if let Some(i) = p.iter().position(|x| x.iter().any(|c| !c.is_finite())) {
-                return bad(format!("{who} position {i} is not finite: {:?}", p[i]));
+                return bad(format!(
+                    "{who} position {i} is not finite: {}",
+                    triple(&p[i])
+                ));
             }
         }
         Ok(Trajectory {
@@ -335,8 +338,8 @@ impl Trajectory {
             }
             if let Some(i) = v.iter().position(|x| x.iter().any(|c| !c.is_finite())) {
                 return Err(PlotError::Invalid(format!(
-                    "{who} velocity {i} is not finite: {:?}",
-                    v[i]
+                    "{who} velocity {i} is not finite: {}",
+                    triple(&v[i])
                 )));
             }
         }
@@ -514,4 +517,10 @@ pub enum PlotError {
 /// trajectory and options give the same bytes.
 pub fn render_svg(traj: &Trajectory, opts: &PlotOptions) -> String {
     Figure::new(traj, opts).to_svg()
+}
+
+/// `(x, y, z)` with each number as the error messages write them (no Rust debug output).
+fn triple(v: &[f64; 3]) -> String {
+    let [x, y, z] = v.map(dogfight_core::error::num);
+    format!("({x}, {y}, {z})")
 }

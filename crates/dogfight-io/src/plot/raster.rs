@@ -20,12 +20,14 @@ pub fn render_png_scaled(svg: &str, scale: f32) -> Result<Vec<u8>, PlotError> {
         ..usvg::Options::default()
     };
     let tree = usvg::Tree::from_str(svg, &opt).map_err(|e| PlotError::Png(e.to_string()))?;
-    let size =
-        tree.size().to_int_size().scale_by(scale).ok_or_else(|| {
-            PlotError::Png(format!("size {:?} times {scale} is empty", tree.size()))
-        })?;
-    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height())
-        .ok_or_else(|| PlotError::Png(format!("cannot allocate {size:?}")))?;
+    let size = tree.size().to_int_size().scale_by(scale).ok_or_else(|| {
+        let (w, h) = (tree.size().width(), tree.size().height());
+        PlotError::Png(format!("size {w} x {h} times {scale} is empty"))
+    })?;
+    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height()).ok_or_else(|| {
+        let (w, h) = (size.width(), size.height());
+        PlotError::Png(format!("cannot allocate {w} x {h} pixels"))
+    })?;
     pixmap.fill(tiny_skia::Color::WHITE);
     resvg::render(
         &tree,

@@ -285,21 +285,62 @@ fn write_meta(files: &Files, identity: &Value, complete: bool) -> Result<(), Swe
         .map_err(|e| io_err(path, e))
 }
 
+/// The first setting that differs between the stored identity `a` and this run's `b`, named
+/// by its path (`extra.duration`), with both values as JSON, an absent or null one as "not
+/// given": no Rust `Some(..)`/`None`, no whole objects.
 fn first_difference(a: &Value, b: &Value) -> String {
-    match (a, b) {
-        (Value::Object(x), Value::Object(y)) => {
-            for (k, v) in y {
-                if x.get(k) != Some(v) {
-                    return format!(
-                        "{k}: {} then, {} now",
-                        x.get(k).map_or("absent".to_string(), |v| v.to_string()),
-                        v
-                    );
+    fn shown(v: Option<&Value>) -> String {
+        match v {
+            None | Some(Value::Null) => "not given".to_string(),
+            Some(v) => v.to_string(),
+        }
+    }
+    fn walk(path: &str, a: Option<&Value>, b: Option<&Value>) -> Option<String> {
+        fn given(v: Option<&Value>) -> Option<&Value> {
+            v.filter(|v| !v.is_null())
+        }
+        if given(a) == given(b) {
+            return None;
+        }
+        if let (Some(Value::Object(x)), Some(Value::Object(y))) = (a, b) {
+            let keys = y.keys().chain(x.keys().filter(|k| !y.contains_key(*k)));
+            for k in keys {
+                let p = match path {
+                    "" => k.clone(),
+                    _ => format!("{path}.{k}"),
+                };
+                if let Some(d) = walk(&p, x.get(k), y.get(k)) {
+                    return Some(d);
                 }
             }
-            "different keys".to_string()
+            // Differing only in keys without a value.
+            return None;
         }
-        _ => format!("{a} then, {b} now"),
+        let path = if path.is_empty() { "identity" } else { path };
+        Some(format!("{path}: {} then, {} now", shown(a), shown(b)))
+    }
+    walk("", Some(a), Some(b)).unwrap_or_else(|| "settings not given then or now".to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::first_difference;
+    use serde_json::json;
+
+    #[test]
+    fn the_difference_is_named_by_its_path_without_rust_debug_output() {
+        let then = json!({"seed": 1, "clmax": null, "extra": {"grid": null, "duration": 4.0}});
+        let d = |now| first_difference(&then, &now);
+        let now = json!({"seed": 1, "clmax": null, "extra": {"grid": null, "duration": 5.0}});
+        assert_eq!(d(now), "extra.duration: 4.0 then, 5.0 now");
+        let now = json!({"seed": 1, "clmax": 1.2, "extra": {"grid": null, "duration": 4.0}});
+        assert_eq!(d(now), "clmax: not given then, 1.2 now");
+        let now = json!({"seed": 1, "extra": {"grid": null, "duration": 4.0}});
+        assert_eq!(d(now), "settings not given then or now");
+        assert_eq!(
+            first_difference(&json!(null), &json!({"a": 1})),
+            "identity: not given then, {\"a\":1} now"
+        );
     }
 }
 

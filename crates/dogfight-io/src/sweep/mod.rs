@@ -237,6 +237,10 @@ impl SweepJob {
     }
 }
 
+/// The most rows of one sweep design (`--grid`, `--random`): 2^40, so that row counts times
+/// strategy pairs, and every index, fit in a u64.
+pub const MAX_ROWS: u64 = 1 << 40;
+
 /// The most worker threads of one sweep (`--threads`).
 pub const MAX_THREADS: usize = 256;
 
@@ -311,8 +315,11 @@ pub fn parse_grid(spec: &str) -> Result<[usize; 7], SweepError> {
         .iter()
         .try_fold(1u64, |acc, &c| acc.checked_mul(c as u64));
     match total {
-        Some(t) if t <= 1 << 40 => Ok(counts),
-        _ => Err(invalid("--grid", "more than 2^40 points")),
+        Some(t) if t <= MAX_ROWS => Ok(counts),
+        _ => Err(invalid(
+            "--grid",
+            format!("more than 2^40 = {MAX_ROWS} points"),
+        )),
     }
 }
 
@@ -325,6 +332,10 @@ pub fn design(grid: Option<&str>, random: Option<u64>, seed: u64) -> Result<Desi
             counts: parse_grid(g)?,
         }),
         (None, Some(0)) => Err(invalid("--random", "needs at least 1 row")),
+        (None, Some(n)) if n > MAX_ROWS => Err(invalid(
+            "--random",
+            format!("at most 2^40 = {MAX_ROWS} rows, got {n}"),
+        )),
         (None, Some(n)) => Ok(Design::Random { n, seed }),
     }
 }
