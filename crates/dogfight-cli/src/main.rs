@@ -8,13 +8,9 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod acmi_out;
-mod capture_region;
 mod cmd;
 mod error;
-mod figures;
-mod outputs;
 mod reproduce;
-mod solve_cmd;
 
 /// The usage-error shim of the commands that still return `anyhow::Result`.
 pub(crate) use error::usage;
@@ -47,10 +43,10 @@ enum Command {
     Plot(cmd::plot::PlotArgs),
     /// The game of kind of the vectogram model: capture region over (rho, v_r, v_t), the
     /// barrier and jump surfaces of Eq. 6-95, pictures, and verification by play.
-    CaptureRegion(capture_region::CaptureRegionArgs),
+    CaptureRegion(cmd::capture_region::CaptureRegionArgs),
     /// The open-loop minimax trajectory (standard model) from an initial state of both
     /// aircraft: S1..S7 and T by shooting, verified, with failures classified.
-    Solve(solve_cmd::SolveArgs),
+    Solve(cmd::solve::SolveArgs),
     /// Engagement envelope: the standard model's Value (minimax capture time) over a 2-D
     /// slice of starts, classed, compared with laws and the vectogram model, verified.
     Envelope(cmd::envelope::EnvelopeArgs),
@@ -100,18 +96,18 @@ fn dispatch(command: Command) -> Result<(), CliError> {
                 .iter()
                 .map(|p| ("--scenario", p.as_path()))
                 .collect();
-            outputs::check(&inputs, &a.out.files())?;
+            dogfight_io::files::check(&inputs, &a.out.files())?;
             cmd::backward::run(&job, &a.out).map(drop)
         }
         Command::Runs(a) => cmd::runs::run(&a, &a.jobs()?),
         Command::Simulate(a) => {
             let job = a.job()?;
-            outputs::check(&[("--initial", a.initial.as_path())], &a.out.files())?;
+            dogfight_io::files::check(&[("--initial", a.initial.as_path())], &a.out.files())?;
             cmd::simulate::run(&job, &a.out, a.fallback_columns)
         }
         Command::Plot(a) => {
             let job = a.job()?;
-            outputs::check(
+            dogfight_io::files::check(
                 &[("FILE", job.file.as_path())],
                 &[("--out", job.out.as_path())],
             )?;
@@ -120,7 +116,7 @@ fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Sweep(c) => cmd::sweep::run(&c),
         Command::Envelope(a) => cmd::envelope::run(&a),
         Command::Reproduce(a) => Ok(reproduce::run(a)?),
-        Command::CaptureRegion(a) => Ok(capture_region::run(a)?),
-        Command::Solve(a) => Ok(solve_cmd::run(a)?),
+        Command::CaptureRegion(a) => Ok(cmd::capture_region::run(a)?),
+        Command::Solve(a) => cmd::solve::run(a),
     }
 }

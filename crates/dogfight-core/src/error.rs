@@ -36,7 +36,7 @@ pub enum Error {
         player: Player,
     },
     /// A strategy that cannot be built from its name alone: it replays a backward solution
-    /// (`open-loop`; build [`crate::strategy::open_loop::OpenLoop`] from the solution).
+    /// (`open-loop`; build [`crate::solve::open_loop::OpenLoop`] from the solution).
     #[error("{field}: strategy '{strategy}' replays a backward solution and is built from one, not by name")]
     NeedsPath {
         /// The setting that named the strategy, e.g. `pursuer`.
@@ -55,6 +55,18 @@ impl Error {
         Error::InvalidField {
             field: field.into(),
             reason: reason.into(),
+        }
+    }
+
+    /// The same error with its field named as a front end's user knows it (`dt` -> `--dt`
+    /// on the command line); other errors unchanged.
+    pub fn with_field_name(self, name: impl Fn(&str) -> String) -> Self {
+        match self {
+            Error::InvalidField { field, reason } => Error::InvalidField {
+                field: name(&field),
+                reason,
+            },
+            other => other,
         }
     }
 }

@@ -5,13 +5,17 @@
 
 pub mod acmi;
 pub mod envelope;
+pub mod files;
 pub mod initial;
 pub mod input;
 pub mod markup;
 pub mod output;
+pub mod overrides;
 pub mod plot;
+pub mod region;
 pub mod report;
 pub mod scenario;
+pub mod solve;
 pub mod style;
 pub mod sweep;
 pub mod table;

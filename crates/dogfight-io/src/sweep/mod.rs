@@ -44,6 +44,9 @@ mod journal;
 mod output;
 #[cfg(feature = "parquet")]
 mod parquet;
+mod rows;
+
+pub use rows::valid_line;
 
 pub use disk::{Disk, DiskWriter};
 pub use journal::{fill, meta_path, Journal};
