@@ -322,28 +322,6 @@ fn first_difference(a: &Value, b: &Value) -> String {
     walk("", Some(a), Some(b)).unwrap_or_else(|| "settings not given then or now".to_string())
 }
 
-#[cfg(test)]
-mod tests {
-    use super::first_difference;
-    use serde_json::json;
-
-    #[test]
-    fn the_difference_is_named_by_its_path_without_rust_debug_output() {
-        let then = json!({"seed": 1, "clmax": null, "extra": {"grid": null, "duration": 4.0}});
-        let d = |now| first_difference(&then, &now);
-        let now = json!({"seed": 1, "clmax": null, "extra": {"grid": null, "duration": 5.0}});
-        assert_eq!(d(now), "extra.duration: 4.0 then, 5.0 now");
-        let now = json!({"seed": 1, "clmax": 1.2, "extra": {"grid": null, "duration": 4.0}});
-        assert_eq!(d(now), "clmax: not given then, 1.2 now");
-        let now = json!({"seed": 1, "extra": {"grid": null, "duration": 4.0}});
-        assert_eq!(d(now), "settings not given then or now");
-        assert_eq!(
-            first_difference(&json!(null), &json!({"a": 1})),
-            "identity: not given then, {\"a\":1} now"
-        );
-    }
-}
-
 /// Computes the journal's remaining rows with `row(i)` (one CSV line, no newline) on
 /// `threads` threads, writing them in index order a chunk at a time, and calls `progress`
 /// with the number of rows done after each chunk. Rows are pure functions of their index,
@@ -379,4 +357,26 @@ where
         at = end;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::first_difference;
+    use serde_json::json;
+
+    #[test]
+    fn the_difference_is_named_by_its_path_without_rust_debug_output() {
+        let then = json!({"seed": 1, "clmax": null, "extra": {"grid": null, "duration": 4.0}});
+        let d = |now| first_difference(&then, &now);
+        let now = json!({"seed": 1, "clmax": null, "extra": {"grid": null, "duration": 5.0}});
+        assert_eq!(d(now), "extra.duration: 4.0 then, 5.0 now");
+        let now = json!({"seed": 1, "clmax": 1.2, "extra": {"grid": null, "duration": 4.0}});
+        assert_eq!(d(now), "clmax: not given then, 1.2 now");
+        let now = json!({"seed": 1, "extra": {"grid": null, "duration": 4.0}});
+        assert_eq!(d(now), "settings not given then or now");
+        assert_eq!(
+            first_difference(&json!(null), &json!({"a": 1})),
+            "identity: not given then, {\"a\":1} now"
+        );
+    }
 }
