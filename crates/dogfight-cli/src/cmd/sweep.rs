@@ -31,8 +31,9 @@ pub enum SweepCommand {
 #[derive(clap::Args, Clone)]
 pub struct Common {
     /// Output CSV (rows in index order; a sidecar FILE.meta.json describes the sweep), or
-    /// FILE.parquet (with the `parquet` feature; the rows are journaled to FILE.parquet.rows.csv
-    /// while the sweep runs and converted when it completes).
+    /// FILE.parquet (with the `parquet` feature; the rows are journaled to
+    /// FILE.parquet.journal.csv while the sweep runs and converted, Snappy-compressed, when it
+    /// completes; the sidecar is FILE.parquet.meta.json).
     #[arg(long)]
     out: PathBuf,
     /// Rows drawn at random on the usable part of the ranges.
@@ -155,9 +156,8 @@ impl Common {
         if let Some(p) = from {
             inputs.push(("--from", p));
         }
-        let meta = dogfight_io::sweep::meta_path(&job.output.journal);
         let mut outputs: Vec<(&str, &Path)> = vec![("--out", &job.output.journal)];
-        outputs.push(("--out (its sidecar)", &meta));
+        outputs.push(("--out (its sidecar)", &job.output.meta));
         if let Some(p) = &job.output.parquet {
             outputs.push(("--out", p));
         }
@@ -188,9 +188,9 @@ fn run_sweep<R: Serialize + Default + serde::de::DeserializeOwned>(
     let rows = job.shard.rows(len);
     let path = &output.journal;
     let valid = |line: &str| dogfight_io::sweep::valid_line::<R>(&header, line);
-    let mut journal =
-        Journal::open_checked(path, &header, identity, rows.clone(), job.resume, &valid)
-            .map_err(running)?;
+    let mut journal = output
+        .open(&header, identity, rows.clone(), job.resume, &valid)
+        .map_err(running)?;
     let fresh = rows.end - journal.remaining().start;
     fill_with_progress(&mut journal, job.threads, |i| table::line(&row(i)))?;
     journal.finish().map_err(running)?;
@@ -288,7 +288,8 @@ fn engage(a: &EngageSweepArgs) -> Result<()> {
         "durations": a.durations, "dt": opts.dt, "max_time": opts.max_time,
     });
     let row = |k: u64| job.engage_row(k, &pairs, &starts);
-    let len = starts.len() * pairs.len() as u64;
+    let len = (starts.len().checked_mul(pairs.len() as u64))
+        .ok_or_else(|| CliError::usage("starts times strategy pairs: more than 2^64 rows"))?;
     run_sweep(job, "sweep engage", extra, len, row, |journal, _, _| {
         let stats = pair_stats(journal, &pairs).map_err(anyhow::Error::from)?;
         print!("{}", summary_table(&pairs, &stats));
