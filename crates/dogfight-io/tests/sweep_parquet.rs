@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use dogfight_io::sweep::{csv_to_parquet, journal_to_parquet, Disk, Journal, ROW_GROUP_ROWS};
-use parquet::basic::Compression;
+use parquet::basic::{Compression, Encoding};
 use parquet::file::reader::{FileReader, SerializedFileReader};
 use parquet::record::Field;
 
@@ -92,10 +92,17 @@ fn parquet_is_streamed_in_bounded_compressed_row_groups_equal_to_the_csv() {
     assert_eq!(groups.len() as u64, n.div_ceil(group as u64));
     assert!(groups.iter().all(|g| g.num_rows() <= group as i64));
     assert_eq!(groups.iter().map(|g| g.num_rows()).sum::<i64>(), n as i64);
-    // Every column chunk compressed with Snappy.
+    // Every column chunk compressed with Snappy; the doubles byte-stream-split.
     for g in groups {
         for c in g.columns() {
             assert_eq!(c.compression(), Compression::SNAPPY, "{}", c.column_path());
+            let split = c.encodings().any(|e| e == Encoding::BYTE_STREAM_SPLIT);
+            assert_eq!(
+                split,
+                c.column_type() == parquet::basic::Type::DOUBLE,
+                "{}",
+                c.column_path()
+            );
         }
     }
     // Nothing that changes from run to run in the footer.
