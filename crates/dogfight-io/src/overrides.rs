@@ -12,12 +12,12 @@ use crate::acmi::{AcmiError, AcmiOptions};
 use crate::plot::{PlotError, PlotOptions, Space};
 
 /// Command-line settings as parsed, ripgrep's "low-level arguments": every field optional,
-/// nothing validated. Each one given wins over the scenario file. [`Scenario::resolve_backward`],
+/// nothing validated. Each one given wins over the scenario file. [`Scenario::resolve_backward`](crate::scenario::Scenario::resolve_backward),
 /// [`Initial::resolve_engage`](crate::initial::Initial::resolve_engage),
 /// [`Initial::resolve_solve`](crate::initial::Initial::resolve_solve) and
-/// [`SweepJob::resolve`](crate::sweep::SweepJob::resolve) merge them with the file (through [`Scenario::params_with`] and
-/// [`Scenario::engage_options_with`], the only places where flags meet the file) and validate
-/// the result into a job, once, before any work. No command edits a [`Scenario`].
+/// [`SweepJob::resolve`](crate::sweep::SweepJob::resolve) merge them with the file (through [`Scenario::params_with`](crate::scenario::Scenario::params_with) and
+/// [`Scenario::engage_options_with`](crate::scenario::Scenario::engage_options_with), the only places where flags meet the file) and validate
+/// the result into a job, once, before any work. No command edits a [`Scenario`](crate::scenario::Scenario).
 #[derive(Debug, Clone, Default)]
 pub struct Overrides {
     /// `--model`.
