@@ -1,0 +1,223 @@
+//! The attempts at one cell: the cold solve by `solve`'s rule, the warm attempt from a
+//! neighbour (Newton, then continuation in the target), the plays and the vectogram Value.
+
+use super::{evidence_shoot, CellExtremal, CellMethod, EnvelopeProblem, Evidence};
+use super::{WARM_BUDGET, WARM_ITERATIONS};
+use crate::geom::wrap_angle;
+use crate::model::{Model, Standard};
+use crate::quartic::time_to_go;
+use crate::registry;
+use crate::solve::engage::{self, EngageOptions, EngageProblem};
+use crate::solve::shoot::continuation::{self, NaturalOptions};
+use crate::solve::shoot::newton;
+use crate::solve::shoot::search::TargetLine;
+use crate::solve::shoot::termination::Meter;
+use crate::solve::shoot::{saddle_index, Target, NX};
+use crate::strategy::optimal::Optimal;
+use crate::Player;
+
+/// A cell of a wave and its donors: (bit of the neighbour, its cell, its extremal).
+pub(super) type WarmJob = (usize, Vec<(usize, usize, CellExtremal)>);
+
+/// What a warm or cold attempt at one cell gave.
+#[derive(Debug, Clone)]
+pub(super) enum Attempt {
+    Found(CellExtremal),
+    Failed(String),
+}
+
+impl EnvelopeProblem {
+    pub(super) fn target(&self, k: usize) -> Target {
+        let s = self.states(k);
+        Target::new(&s[0], &s[1])
+    }
+
+    pub(super) fn is_inside(&self, k: usize) -> bool {
+        self.target(k).range() <= self.params.capture_radius
+    }
+
+    /// The cold solve at cell `k`, by the rule of [`Shooter::solve`].
+    pub(super) fn cold_at(&self, k: usize, method: CellMethod) -> Attempt {
+        match self.cold.search(&self.states(k), false) {
+            Ok(found) => match saddle_index(&found.extremals) {
+                Some(i) => {
+                    let e = &found.extremals[i];
+                    Attempt::Found(CellExtremal {
+                        terminal: e.terminal.to_array(),
+                        value: e.duration,
+                        folds: e.folds.unwrap_or(0),
+                        method,
+                        wave: 0,
+                        residual: e.residual,
+                    })
+                }
+                None => Attempt::Failed("only_extremals_with_folds".to_string()),
+            },
+            Err(e) => Attempt::Failed(e.reason().to_string()),
+        }
+    }
+
+    /// A warm attempt at cell `k` from a neighbour's extremal `from` (solved at cell `d`).
+    pub(super) fn warm_at(
+        &self,
+        k: usize,
+        d: usize,
+        from: &CellExtremal,
+        wave: usize,
+    ) -> Option<CellExtremal> {
+        let target = self.target(k);
+        let sh = &self.warm;
+        let mut meter = Meter::new(WARM_BUDGET, None);
+        let x0 = from.unknowns();
+        let opts = sh.newton(WARM_ITERATIONS);
+        let (s, method) = match newton::solve(&sh.at(&target), &x0, &opts, &mut meter) {
+            Ok(s) => (s, CellMethod::Warm),
+            Err(_) => {
+                let q0 = self.target(d).q;
+                let mut dq = [0.0; NX];
+                for k in 0..NX {
+                    dq[k] = target.q[k] - q0[k];
+                }
+                dq[7] = wrap_angle(dq[7]);
+                let family = TargetLine {
+                    shooter: sh,
+                    target,
+                    q0,
+                    dq,
+                };
+                let s = continuation::natural(
+                    &family,
+                    &x0,
+                    &opts,
+                    &NaturalOptions::default(),
+                    &mut meter,
+                )
+                .ok()?;
+                (s, CellMethod::Continuation)
+            }
+        };
+        let folds = self.cold.count_folds(&s.x)?;
+        (folds == 0).then(|| CellExtremal {
+            terminal: core::array::from_fn(|j| s.x[j]),
+            value: s.x[7],
+            folds,
+            method,
+            wave,
+            residual: s.residual,
+        })
+    }
+
+    /// The 8 neighbours of cell `k`, in a fixed order.
+    pub(super) fn neighbours(&self, k: usize) -> impl Iterator<Item = usize> + '_ {
+        let (nx, ny) = (self.x.n as isize, self.y.n as isize);
+        let (i, j) = ((k % self.x.n) as isize, (k / self.x.n) as isize);
+        const D: [(isize, isize); 8] = [
+            (-1, 0),
+            (1, 0),
+            (0, -1),
+            (0, 1),
+            (-1, -1),
+            (1, -1),
+            (-1, 1),
+            (1, 1),
+        ];
+        D.iter().filter_map(move |(di, dj)| {
+            let (a, b) = (i + di, j + dj);
+            (a >= 0 && a < nx && b >= 0 && b < ny).then_some((b * nx + a) as usize)
+        })
+    }
+
+    /// The seed lattice of one axis: every `s`-th index from both ends.
+    pub(super) fn lattice(n: usize, s: usize) -> Vec<usize> {
+        let mut v: Vec<usize> = (0..n)
+            .step_by(s)
+            .chain((0..n).step_by(s).map(|i| n - 1 - i))
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+
+    /// Plays `[pursuer, evader]` laws from cell `k` until capture or max_time; with `cheap`,
+    /// `optimal` re-solves with [`evidence_shoot`].
+    pub(super) fn play(&self, k: usize, laws: [&str; 2], cheap: bool) -> Option<f64> {
+        let opts = EngageOptions {
+            max_time: self.max_time,
+            ..self.options.play
+        };
+        let ep = EngageProblem::from_states(
+            self.model.clone(),
+            self.states(k),
+            self.params.capture_radius,
+            opts,
+        )
+        .ok()?;
+        let law = |name: &str, field: &str| -> Option<registry::Law<Standard, 6>> {
+            if name == "optimal" && cheap {
+                Some(Box::new(Optimal::with_options(evidence_shoot(
+                    &self.options.shoot,
+                ))))
+            } else {
+                registry::standard_law(name, field).ok()
+            }
+        };
+        let mut p = law(laws[0], "pursuer")?;
+        let mut e = law(laws[1], "evader")?;
+        engage::simulate(&ep, p.as_mut(), e.as_mut())
+            .capture_time
+            .filter(|t| *t <= self.max_time)
+    }
+
+    /// The vectogram Value from cell `k` (Eq. 6-95 with F = k_D V^2 C_Lmax, Eq. 7-6).
+    pub(super) fn vectogram_value(&self, k: usize) -> Option<f64> {
+        let [xp, xe] = self.states(k);
+        let kp = self.model.kinematics(Player::Pursuer, &xp);
+        let ke = self.model.kinematics(Player::Evader, &xe);
+        let r = crate::geom::sub(&ke.pos, &kp.pos);
+        let v = crate::geom::sub(&ke.vel, &kp.vel);
+        let d =
+            self.model.max_force(Player::Pursuer, &xp) - self.model.max_force(Player::Evader, &xe);
+        time_to_go(r, v, self.params.capture_radius, d).value
+    }
+
+    /// The evidence of play at cell `k`; `diagonal[l]` is the capture time of law `l` of
+    /// [`EnvelopeOptions::laws`] on both sides (already played).
+    pub(super) fn evidence(
+        &self,
+        k: usize,
+        set: &[String],
+        diagonal: &[Option<f64>],
+    ) -> (Evidence, usize) {
+        let mut plays = 0;
+        let mut escapes = Vec::new();
+        let mut capturing = None;
+        // Evader laws, cheapest first: the comparison laws, then optimal.
+        for p in set {
+            let mut worst = 0.0f64;
+            let mut escaped_by = None;
+            for e in set {
+                let t = match (p == e, self.options.laws.iter().position(|l| l == p)) {
+                    (true, Some(l)) => diagonal[l],
+                    _ => {
+                        plays += 1;
+                        self.play(k, [p, e], true)
+                    }
+                };
+                match t {
+                    Some(t) => worst = worst.max(t),
+                    None => {
+                        escaped_by = Some(e.clone());
+                        break;
+                    }
+                }
+            }
+            let captured = escaped_by.is_none();
+            escapes.push((p.clone(), escaped_by));
+            if captured {
+                capturing = Some((p.clone(), worst));
+                break;
+            }
+        }
+        (Evidence { capturing, escapes }, plays)
+    }
+}
