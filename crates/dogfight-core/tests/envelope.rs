@@ -29,6 +29,7 @@ fn options() -> EnvelopeOptions {
         play_optimal: false,
         seed_stride: 3,
         verify_samples: 8,
+        loss_samples: 0,
         ..EnvelopeOptions::default()
     }
 }
@@ -307,4 +308,73 @@ fn bad_problems_name_their_field() {
         build(pursuer, evader, axis, axis, 10.0, twice).unwrap_err(),
         "envelope.laws[1]"
     );
+    let margin = EnvelopeOptions {
+        late_margin: -1.0,
+        ..o()
+    };
+    assert_eq!(
+        build(pursuer, evader, axis, axis, 10.0, margin).unwrap_err(),
+        "envelope.late_margin"
+    );
+    let many = EnvelopeOptions {
+        loss_samples: 1001,
+        ..o()
+    };
+    assert_eq!(
+        build(pursuer, evader, axis, axis, 10.0, many).unwrap_err(),
+        "envelope.loss_samples"
+    );
+}
+
+#[test]
+fn the_plays_of_each_cell_assemble_to_the_same_envelope_in_any_order() {
+    // The split of sharded runs: the Value field is global, the plays are per cell.
+    let p = problem(2.5, options());
+    let whole = p.solve();
+    let field = p.value_field();
+    let mut order: Vec<usize> = (0..p.cells()).collect();
+    order.reverse();
+    let mut plays: Vec<_> = order
+        .iter()
+        .map(|&k| (k, p.cell_plays(&field, k)))
+        .collect();
+    plays.sort_by_key(|(k, _)| *k);
+    let parts = envelope::assemble(&p, &field, plays.into_iter().map(|(_, c)| c).collect());
+    assert_eq!(parts.cells, whole.cells);
+    assert_eq!(parts.work, whole.work);
+}
+
+#[test]
+fn no_law_beats_the_optimal_opponent_at_the_loss_subsample() {
+    let p = problem(
+        2.5,
+        EnvelopeOptions {
+            loss_samples: 3,
+            ..options()
+        },
+    );
+    let s = p.solve();
+    let sampled: Vec<usize> = (0..s.cells.len())
+        .filter(|&k| s.cells[k].losses.iter().any(Option::is_some))
+        .collect();
+    assert_eq!(sampled.len(), 3);
+    // drawn as the verification draws, from the captured cells
+    assert_eq!(sampled, envelope::subsample(&s, 3, 1971));
+    for &k in &sampled {
+        let c = &s.cells[k];
+        let v = c.value().unwrap();
+        assert_eq!(c.losses.len(), 2);
+        for l in c.losses.iter().map(|l| l.unwrap()) {
+            // at a saddle point neither side gains by leaving it, to the plays' tolerance
+            if let Some(d) = l.pursuer_loss {
+                assert!(d >= -envelope::PLAY_TOL, "cell {k}: pursuer gains {d}");
+                assert_eq!(Some(d + v), l.pursuer_time);
+            }
+            let d = l.evader_loss.expect("the optimal pursuer captures");
+            assert!(d >= -envelope::PLAY_TOL, "cell {k}: evader gains {d}");
+        }
+    }
+    for c in s.cells.iter().filter(|c| c.class != Class::Captured) {
+        assert!(c.losses.iter().all(Option::is_none));
+    }
 }

@@ -16,6 +16,8 @@
 //! play_optimal = true            # `optimal` in the evidence of play (default true)
 //! seed_stride = 10               # the cold-solved seed lattice (default 10)
 //! verify_samples = 20            # captured starts verified (default 20)
+//! loss_samples = 24              # captured starts where each law plays optimal both ways (default 24)
+//! late_margin = 5.0              # s: continuation spreads from T <= max_time + late_margin (default 5)
 //! verify_plays = true            # the verification's plays (default true)
 //! seed = 1971                    # of the verification's subsample
 //! ```
@@ -31,7 +33,7 @@ use std::path::Path;
 
 use dogfight_core::study::envelope::verify;
 use dogfight_core::study::envelope::{
-    Axis, Cell, Class, EnvelopeOptions, EnvelopeProblem, EnvelopeSolution, EvaderStart,
+    Axis, Cell, Class, EnvelopeOptions, EnvelopeProblem, EnvelopeSolution, EvaderStart, LawLoss,
     PursuerStart, Verification, LANDING_TOL, PLAY_TOL,
 };
 use dogfight_core::Error;
@@ -64,6 +66,10 @@ pub struct EnvelopeSection {
     pub seed_stride: Option<usize>,
     /// Captured starts verified.
     pub verify_samples: Option<usize>,
+    /// Captured starts where each law's losses against optimal are played.
+    pub loss_samples: Option<usize>,
+    /// Continuation spreads from extremals with T <= max_time + late_margin, s.
+    pub late_margin: Option<f64>,
     /// The verification's plays.
     pub verify_plays: Option<bool>,
     /// The subsample's seed.
@@ -191,6 +197,8 @@ pub fn job_from_toml(text: &str, name: &str) -> Result<EnvelopeJob, ScenarioErro
         play_optimal: section.play_optimal.unwrap_or(d.play_optimal),
         seed_stride: section.seed_stride.unwrap_or(d.seed_stride),
         verify_samples: section.verify_samples.unwrap_or(d.verify_samples),
+        loss_samples: section.loss_samples.unwrap_or(d.loss_samples),
+        late_margin: section.late_margin.unwrap_or(d.late_margin),
         seed: section.seed.unwrap_or(d.seed),
     };
     let axis = |a: AxisSection| Axis {
@@ -268,7 +276,12 @@ fn num(v: Option<f64>) -> String {
 
 /// The CSV's header: `x, y, class, value, folds, s1..s7, method`, then `wave`, `reason`,
 /// `capturing_law`, each comparison law's capture time (`law_NAME`), `vectogram` and
-/// `vectogram_minus_value`.
+/// `vectogram_minus_value`, then each law's losses against the optimal opponent
+/// ([`dogfight_core::study::envelope::LawLoss`]) at the cells of the loss subsample, empty
+/// elsewhere: `pursuer_loss_NAME` (t_P - Value, the law pursuing the optimal evader; empty
+/// where sampled but not captured within max_time: see `pursuer_time_NAME`) and
+/// `evader_loss_NAME` (Value - t_E, the optimal pursuer against the law evading), and the
+/// capture times behind them, `pursuer_time_NAME` and `evader_time_NAME`.
 pub fn csv_header(s: &EnvelopeSolution) -> Vec<String> {
     let mut h: Vec<String> = [
         "x",
@@ -294,6 +307,11 @@ pub fn csv_header(s: &EnvelopeSolution) -> Vec<String> {
     h.extend(s.laws.iter().map(|l| format!("law_{l}")));
     h.push("vectogram".into());
     h.push("vectogram_minus_value".into());
+    for l in &s.laws {
+        for c in ["pursuer_loss", "evader_loss", "pursuer_time", "evader_time"] {
+            h.push(format!("{c}_{l}"));
+        }
+    }
     h
 }
 
@@ -324,6 +342,12 @@ fn csv_row(c: &Cell) -> Vec<String> {
         (Some(a), Some(b)) => Some(a - b),
         _ => None,
     }));
+    for l in &c.losses {
+        r.push(num(l.and_then(|l| l.pursuer_loss)));
+        r.push(num(l.and_then(|l| l.evader_loss)));
+        r.push(num(l.and_then(|l| l.pursuer_time)));
+        r.push(num(l.and_then(|l| l.evader_time)));
+    }
     r
 }
 
@@ -377,6 +401,35 @@ pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Val
         })
         .collect();
     let o = p.options();
+    // Each law's losses over the loss subsample.
+    let sampled: Vec<usize> = (0..s.cells.len())
+        .filter(|&k| s.cells[k].losses.iter().any(Option::is_some))
+        .collect();
+    let losses: Vec<Value> = s
+        .laws
+        .iter()
+        .enumerate()
+        .map(|(l, name)| {
+            let of = |f: fn(&LawLoss) -> Option<f64>| -> Vec<f64> {
+                sampled
+                    .iter()
+                    .filter_map(|&k| s.cells[k].losses[l].as_ref().and_then(f))
+                    .collect()
+            };
+            let stats = |v: Vec<f64>| {
+                let n = v.len();
+                let mean = (n > 0).then(|| v.iter().sum::<f64>() / n as f64);
+                let max = v.iter().copied().reduce(f64::max);
+                let min = v.iter().copied().reduce(f64::min);
+                json!({ "captured": n, "mean": mean, "min": min, "max": max })
+            };
+            json!({
+                "law": name,
+                "pursuer_loss": stats(of(|x| x.pursuer_loss)),
+                "evader_loss": stats(of(|x| x.evader_loss)),
+            })
+        })
+        .collect();
     json!({
         "scenario": job.source,
         "grid": { "x": p.x(), "y": p.y(), "cells": p.cells() },
@@ -390,6 +443,17 @@ pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Val
         "methods": methods,
         "gaps": reasons,
         "work": s.work,
+        "losses": {
+            "samples": sampled.len(),
+            "requested": o.loss_samples,
+            "seed": o.seed,
+            "drawn": "of the cells the Value field captures, without replacement from stream 0 of the seed (the verification's draw)",
+            "cells": sampled,
+            "pursuer_loss": "t_P - Value: the law pursuing the optimal evader (captured counts the plays that captured within max_time)",
+            "evader_loss": "Value - t_E: the optimal pursuer against the law evading",
+            "laws": losses,
+        },
+        "late_margin": o.late_margin,
         "verification": {
             "seed": v.seed, "samples": v.checks.len(),
             "plays": job.verify_plays,

@@ -68,8 +68,11 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
     doc["timings"] = json!({
         "threads": run.threads,
         "value_seconds": sol.timings.value,
-        "evidence_seconds": sol.timings.evidence,
-        "comparison_seconds": sol.timings.comparison,
+        "plays_seconds": sol.timings.plays,
+        "warm_found_thread_seconds": sol.timings.warm_found,
+        "warm_failed_thread_seconds": sol.timings.warm_failed,
+        "cold_found_thread_seconds": sol.timings.cold_found,
+        "cold_failed_thread_seconds": sol.timings.cold_failed,
         "verification_seconds": run.verify_seconds,
     });
     write_file("--out", &a.out.join(OUTPUTS[0]), |w| write_csv(w, sol))?;

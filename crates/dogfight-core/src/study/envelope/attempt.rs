@@ -12,12 +12,9 @@ use crate::solve::shoot::continuation::{self, NaturalOptions};
 use crate::solve::shoot::newton;
 use crate::solve::shoot::search::TargetLine;
 use crate::solve::shoot::termination::Meter;
-use crate::solve::shoot::{saddle_index, Target, NX};
+use crate::solve::shoot::{saddle_index, ShootOptions, Target, NX};
 use crate::strategy::optimal::Optimal;
 use crate::Player;
-
-/// A cell of a wave and its donors: (bit of the neighbour, its cell, its extremal).
-pub(super) type WarmJob = (usize, Vec<(usize, usize, CellExtremal)>);
 
 /// What a warm or cold attempt at one cell gave.
 #[derive(Debug, Clone)]
@@ -36,42 +33,73 @@ impl EnvelopeProblem {
         self.target(k).range() <= self.params.capture_radius
     }
 
-    /// The cold solve at cell `k`, by the rule of [`Shooter::solve`].
-    pub(super) fn cold_at(&self, k: usize, method: CellMethod) -> Attempt {
+    /// The cold solve at cell `k`, by the rule of [`Shooter::solve`], and the evaluations
+    /// it spent.
+    pub(super) fn cold_at(&self, k: usize, method: CellMethod) -> (Attempt, usize) {
         match self.cold.search(&self.states(k), false) {
-            Ok(found) => match saddle_index(&found.extremals) {
-                Some(i) => {
-                    let e = &found.extremals[i];
-                    Attempt::Found(CellExtremal {
-                        terminal: e.terminal.to_array(),
-                        value: e.duration,
-                        folds: e.folds.unwrap_or(0),
-                        method,
-                        wave: 0,
-                        residual: e.residual,
-                    })
+            Ok(found) => {
+                let spent = found.search.evaluations;
+                match saddle_index(&found.extremals) {
+                    Some(i) => {
+                        let e = &found.extremals[i];
+                        let x = CellExtremal {
+                            terminal: e.terminal.to_array(),
+                            value: e.duration,
+                            folds: e.folds.unwrap_or(0),
+                            method,
+                            wave: 0,
+                            residual: e.residual,
+                        };
+                        (Attempt::Found(x), spent)
+                    }
+                    None => (
+                        Attempt::Failed("only_extremals_with_folds".to_string()),
+                        spent,
+                    ),
                 }
-                None => Attempt::Failed("only_extremals_with_folds".to_string()),
-            },
-            Err(e) => Attempt::Failed(e.reason().to_string()),
+            }
+            Err(e) => (
+                Attempt::Failed(e.reason().to_string()),
+                e.search().map_or(0, |s| s.evaluations),
+            ),
         }
     }
 
-    /// A warm attempt at cell `k` from a neighbour's extremal `from` (solved at cell `d`).
+    /// A warm attempt at cell `k` from a neighbour's extremal `from` (solved at cell `d`):
+    /// Newton, then (unless `newton_only`) continuation in the target; the extremal where
+    /// it is fold-free, and the evaluations spent (the fold count's included).
     pub(super) fn warm_at(
         &self,
         k: usize,
         d: usize,
         from: &CellExtremal,
         wave: usize,
+        newton_only: bool,
+    ) -> (Option<CellExtremal>, usize) {
+        let mut meter = Meter::new(WARM_BUDGET, None);
+        let found = self.warm_in(k, d, from, wave, newton_only, &mut meter);
+        (
+            found,
+            meter.evaluations + usize::from(meter.evaluations > 0),
+        )
+    }
+
+    fn warm_in(
+        &self,
+        k: usize,
+        d: usize,
+        from: &CellExtremal,
+        wave: usize,
+        newton_only: bool,
+        meter: &mut Meter,
     ) -> Option<CellExtremal> {
         let target = self.target(k);
         let sh = &self.warm;
-        let mut meter = Meter::new(WARM_BUDGET, None);
         let x0 = from.unknowns();
         let opts = sh.newton(WARM_ITERATIONS);
-        let (s, method) = match newton::solve(&sh.at(&target), &x0, &opts, &mut meter) {
+        let (s, method) = match newton::solve(&sh.at(&target), &x0, &opts, meter) {
             Ok(s) => (s, CellMethod::Warm),
+            Err(_) if newton_only => return None,
             Err(_) => {
                 let q0 = self.target(d).q;
                 let mut dq = [0.0; NX];
@@ -85,14 +113,9 @@ impl EnvelopeProblem {
                     q0,
                     dq,
                 };
-                let s = continuation::natural(
-                    &family,
-                    &x0,
-                    &opts,
-                    &NaturalOptions::default(),
-                    &mut meter,
-                )
-                .ok()?;
+                let s =
+                    continuation::natural(&family, &x0, &opts, &NaturalOptions::default(), meter)
+                        .ok()?;
                 (s, CellMethod::Continuation)
             }
         };
@@ -140,7 +163,12 @@ impl EnvelopeProblem {
 
     /// Plays `[pursuer, evader]` laws from cell `k` until capture or max_time; with `cheap`,
     /// `optimal` re-solves with [`evidence_shoot`].
-    pub(super) fn play(&self, k: usize, laws: [&str; 2], cheap: bool) -> Option<f64> {
+    pub(super) fn play(
+        &self,
+        k: usize,
+        laws: [&str; 2],
+        optimal: Option<ShootOptions>,
+    ) -> Option<f64> {
         let opts = EngageOptions {
             max_time: self.max_time,
             ..self.options.play
@@ -153,12 +181,9 @@ impl EnvelopeProblem {
         )
         .ok()?;
         let law = |name: &str, field: &str| -> Option<registry::Law<Standard, 6>> {
-            if name == "optimal" && cheap {
-                Some(Box::new(Optimal::with_options(evidence_shoot(
-                    &self.options.shoot,
-                ))))
-            } else {
-                registry::standard_law(name, field).ok()
+            match (name, optimal) {
+                ("optimal", Some(o)) => Some(Box::new(Optimal::with_options(o))),
+                _ => registry::standard_law(name, field).ok(),
             }
         };
         let mut p = law(laws[0], "pursuer")?;
@@ -200,7 +225,7 @@ impl EnvelopeProblem {
                     (true, Some(l)) => diagonal[l],
                     _ => {
                         plays += 1;
-                        self.play(k, [p, e], true)
+                        self.play(k, [p, e], Some(evidence_shoot(&self.options.shoot)))
                     }
                 };
                 match t {

@@ -1,12 +1,12 @@
 //! What the envelope gives per start: the class, the extremal and how it was found, the
 //! evidence of play; and the whole solution with its work counts.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::solve::shoot::NX;
 
 /// The class of a start (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Class {
     /// An extremal with T <= max_time.
@@ -44,7 +44,7 @@ impl Class {
 }
 
 /// How a start's extremal was found.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CellMethod {
     /// The cold solve at a seed of the lattice.
@@ -82,7 +82,7 @@ impl CellMethod {
 }
 
 /// A start's extremal.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CellExtremal {
     /// S1..S7.
     pub terminal: [f64; 7],
@@ -107,7 +107,7 @@ impl CellExtremal {
 }
 
 /// The evidence of play at a start without an extremal.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Evidence {
     /// The first pursuer law that captured against every evader law, and its longest
     /// capture time among them, s.
@@ -139,6 +139,46 @@ pub struct Cell {
     /// The vectogram model's closed-form Value from the start (Eq. 6-95, F = k_D V^2
     /// C_Lmax at the start speeds), s.
     pub vectogram: Option<f64>,
+    /// Each comparison law's losses against the optimal opponent, in the order of
+    /// [`Cell::laws`], at the cells of the loss subsample
+    /// ([`EnvelopeOptions::loss_samples`](super::EnvelopeOptions::loss_samples)); `None`
+    /// elsewhere.
+    pub losses: Vec<Option<LawLoss>>,
+}
+
+/// One comparison law's capture-time losses against the optimal opponent at a captured
+/// start of Value V (both plays with the envelope's play options and max_time; `optimal`
+/// is the receding-horizon re-solve of [`crate::strategy::optimal`] with the envelope's own
+/// cold-solve options, [`EnvelopeOptions::shoot`](super::EnvelopeOptions::shoot), whose
+/// homotopy allowance is a fifth of the default's: a play against a law that does not
+/// capture repeats the optimal side's failing cold solve every half second).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LawLoss {
+    /// The law as pursuer against the optimal evader: its capture time t_P, s (`None`: no
+    /// capture within max_time).
+    pub pursuer_time: Option<f64>,
+    /// The optimal pursuer against the law as evader: its capture time t_E, s (`None`: no
+    /// capture within max_time).
+    pub evader_time: Option<f64>,
+    /// The pursuer's loss t_P - V, s: what the law gives away as pursuer (at least 0 at a
+    /// saddle point, to the plays' tolerance); `None` where it did not capture (the loss
+    /// is then above max_time - V).
+    pub pursuer_loss: Option<f64>,
+    /// The evader's loss V - t_E, s: how much sooner the law is caught as evader (at least
+    /// 0 at a saddle point); `None` where the optimal pursuer did not capture it.
+    pub evader_loss: Option<f64>,
+}
+
+impl LawLoss {
+    /// The losses from the two capture times at Value `value`.
+    pub fn new(value: f64, pursuer_time: Option<f64>, evader_time: Option<f64>) -> Self {
+        LawLoss {
+            pursuer_time,
+            evader_time,
+            pursuer_loss: pursuer_time.map(|t| t - value),
+            evader_loss: evader_time.map(|t| value - t),
+        }
+    }
 }
 
 impl Cell {
@@ -151,16 +191,27 @@ impl Cell {
 /// Wall-clock times of the phases, s (not part of the results).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct Timings {
-    /// Seeds, warm waves and cold solves (the Value).
+    /// The Value field: seeds, warm waves and cold solves.
     pub value: f64,
     /// The plays of the evidence (and the cold solves they trigger).
     pub evidence: f64,
     /// The comparison laws' plays and the vectogram Value.
     pub comparison: f64,
+    /// The per-cell plays (comparison laws, evidence, cold solves after play, losses)
+    /// together: when they run as one parallel map only this total is measured.
+    pub plays: f64,
+    /// Summed over threads: time in successful warm attempts.
+    pub warm_found: f64,
+    /// Summed over threads: time in failed warm attempts.
+    pub warm_failed: f64,
+    /// Summed over threads: time in successful cold solves.
+    pub cold_found: f64,
+    /// Summed over threads: time in failed cold solves.
+    pub cold_failed: f64,
 }
 
-/// Counts of the work done.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+/// Counts of the work done (deterministic: the same whatever the thread count).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Work {
     /// Cold solves.
     pub cold_solves: usize,
@@ -170,6 +221,21 @@ pub struct Work {
     pub waves: usize,
     /// Plays of the evidence.
     pub plays: usize,
+    /// Cold solves that found a fold-free extremal.
+    pub cold_found: usize,
+    /// Backward path evaluations (with or without sensitivities) of the cold solves.
+    pub cold_evaluations: usize,
+    /// Warm attempts that found a fold-free extremal.
+    pub warm_found: usize,
+    /// Evaluations of the warm attempts (the fold counts included).
+    pub warm_evaluations: usize,
+    /// Evaluations of the failed warm attempts.
+    pub warm_failed_evaluations: usize,
+    /// Cells where two distinct fold-free extremals were found (cold-solved to choose
+    /// by `solve`'s rule).
+    pub ambiguous: usize,
+    /// Plays of the losses (law against optimal, both ways).
+    pub loss_plays: usize,
 }
 
 /// The envelope.

@@ -16,30 +16,42 @@
 //!
 //! 1. **Seeds.** The cold solve ([`Shooter::search`], as [`Shooter::solve`]) at the cells of
 //!    a coarse lattice, every [`EnvelopeOptions::seed_stride`]-th index of each axis counted
-//!    from both ends (so the lattice is mirror-symmetric), where capture within max_time is
-//!    expected: the vectogram Value is at most max_time or a comparison law captures (a
-//!    failed cold solve costs a hundred successful warm ones).
+//!    from both ends (so the lattice is mirror-symmetric), where the vectogram Value is at
+//!    most max_time (a failed cold solve costs a hundred successful warm ones).
 //! 2. **Warm waves.** Every unsolved cell next to (8-neighbourhood) a cell solved in the
 //!    previous wave is solved from its solved neighbours, in a fixed order: Newton from the
 //!    neighbour's (S, T), then natural continuation in the target along the straight line
 //!    from the neighbour's start to its own ([`crate::solve::shoot::continuation::natural`]).
 //!    An answer is taken only if its field has no fold (the sign of det d(start)/d(S, t)
-//!    is kept along it, [`Shooter::count_folds`]), as `solve` takes it.
-//! 3. **Cold where continuation fails.** When the waves stop, the cells whose warm attempts
-//!    all failed, from a neighbour whose Value is at most max_time, are cold-solved; each
-//!    success starts new waves. (Next to `late` cells only, a failed cold solve would cost
-//!    the most and decide no class within max_time: those cells go to play first.)
-//! 4. **Play.** Every unsolved start is played ([`crate::solve::engage`]): each pursuer law of
-//!    [`EnvelopeOptions::laws`] (and `optimal`) against each evader law of the same set; a
-//!    pursuer law captures when it captures within `max_time` against every evader law (the
-//!    evader's best law among them). Where some law captures and no cold solve was made yet,
-//!    the cold solve is made (a start the front never reached), and its successes start new
-//!    waves.
+//!    is kept along it, [`Shooter::count_folds`]), as `solve` takes it. After the first
+//!    answer the remaining donors are tried by Newton alone, so that a second fold-free
+//!    extremal through the start is seen. Continuation spreads only from extremals with
+//!    T <= max_time + [`EnvelopeOptions::late_margin`]: the cells beyond are `late` or
+//!    `not_captured` in the slice whatever their extremal.
+//! 3. **Cold where continuation fails or is ambiguous.** When the waves stop, the cells
+//!    whose warm attempts all failed, from a neighbour whose Value is at most max_time, and
+//!    the cells where two distinct fold-free extremals were found, are cold-solved. The
+//!    extremal of a cell is chosen by `solve`'s rule ([`SADDLE_RULE`]): the cold solve's own
+//!    choice first where one was made, then the warm ones in the order found. Each new or
+//!    changed extremal starts new waves (a changed one is offered by Newton to the solved
+//!    neighbours too, which are cold-solved in turn where that gives a second extremal).
+//!    Each cell is cold-solved at most once.
+//! 4. **Plays, per cell** ([`EnvelopeProblem::cell_plays`]). Every comparison law with both
+//!    sides on it; where the field has no extremal, the evidence of play
+//!    ([`crate::solve::engage`]): each pursuer law of [`EnvelopeOptions::laws`] (and
+//!    `optimal`) against each evader law of the same set; a pursuer law captures when it
+//!    captures within `max_time` against every evader law (the evader's best law among
+//!    them). Where some law captures and no cold solve was made yet, the cold solve is made
+//!    (method `cold_after_play`; it does not spread: the plays of a cell depend only on the
+//!    field and the cell, so they can be sharded and journaled). At the seeded loss
+//!    subsample ([`EnvelopeOptions::loss_samples`]), each law against the optimal opponent
+//!    both ways ([`LawLoss`]).
 //!
 //! Each wave, each batch of cold solves and each batch of plays is a list of independent
 //! items mapped in input order (on rayon with the `parallel` feature), and
 //! what enters a wave depends only on the results of earlier ones: the map is the same
-//! whatever the number of threads.
+//! whatever the number of threads. [`solve`] is [`EnvelopeProblem::value_field`], the plays
+//! of every cell, and [`assemble`].
 //!
 //! # Classes
 //!
@@ -69,13 +81,19 @@
 
 mod attempt;
 mod cell;
+mod field;
+mod plays;
 mod problem;
 mod solve;
 mod verify;
 
-pub use cell::{Cell, CellExtremal, CellMethod, Class, EnvelopeSolution, Evidence, Timings, Work};
+pub use cell::{
+    Cell, CellExtremal, CellMethod, Class, EnvelopeSolution, Evidence, LawLoss, Timings, Work,
+};
+pub use field::ValueField;
+pub use plays::{CellPlays, ColdAfterPlay};
 pub use problem::{Axis, EnvelopeOptions, EnvelopeProblem, EvaderStart, PursuerStart};
-pub use solve::solve;
+pub use solve::{assemble, solve};
 pub use verify::{
     frame_free, frame_free_difference, same_unknowns, subsample, verify, Check, Verification,
 };
@@ -92,7 +110,7 @@ pub const MAX_AXIS: usize = 1001;
 pub const MAX_CELLS: usize = 250_000;
 /// Most comparison laws.
 pub const MAX_LAWS: usize = 8;
-/// Most verified starts.
+/// Most verified starts (and most starts of the loss subsample).
 pub const MAX_VERIFY: usize = 1000;
 /// Newton iterations from a neighbour's solution.
 pub const WARM_ITERATIONS: usize = 12;

@@ -95,6 +95,15 @@ pub struct EnvelopeOptions {
     pub seed_stride: usize,
     /// Captured starts verified ([`verify`](super::verify)).
     pub verify_samples: usize,
+    /// Captured starts at which each law's losses against the optimal opponent are played
+    /// ([`super::LawLoss`]): drawn as the verification's subsample (same seed and stream,
+    /// so the first `verify_samples` of them are the verified ones where the captured
+    /// cells agree), from the cells the Value field captures.
+    pub loss_samples: usize,
+    /// Continuation spreads only from extremals with T <= max_time + late_margin, s: the
+    /// cells beyond are `late` or `not_captured` in the slice and need no extremal of
+    /// their own (default 5 s).
+    pub late_margin: f64,
     /// Seed of the verification's subsample ([`crate::rng`]).
     pub seed: u64,
 }
@@ -114,6 +123,8 @@ impl Default for EnvelopeOptions {
             play_optimal: false,
             seed_stride: 10,
             verify_samples: 20,
+            loss_samples: 24,
+            late_margin: 5.0,
             seed: 1971,
         }
     }
@@ -222,6 +233,19 @@ impl EnvelopeProblem {
                     "must be at most {MAX_VERIFY}, got {}",
                     options.verify_samples
                 ),
+            ));
+        }
+        if options.loss_samples > MAX_VERIFY {
+            return Err(Error::field(
+                "envelope.loss_samples",
+                format!("must be at most {MAX_VERIFY}, got {}", options.loss_samples),
+            ));
+        }
+        finite("envelope.late_margin", options.late_margin)?;
+        if options.late_margin < 0.0 || options.late_margin > 600.0 {
+            return Err(Error::field(
+                "envelope.late_margin",
+                format!("must be in 0..=600 s, got {}", options.late_margin),
             ));
         }
         options.play.ode.validate()?;

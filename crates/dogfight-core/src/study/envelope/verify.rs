@@ -114,9 +114,16 @@ pub fn same_unknowns(a: &[f64; NX], b: &[f64; NX]) -> bool {
 /// The subsample of [`verify`]: `count` captured cells drawn without replacement from
 /// stream 0 of `seed` ([`crate::rng`]), in cell order.
 pub fn subsample(s: &EnvelopeSolution, count: usize, seed: u64) -> Vec<usize> {
-    let mut pool: Vec<usize> = (0..s.cells.len())
+    let pool: Vec<usize> = (0..s.cells.len())
         .filter(|&k| s.cells[k].class == Class::Captured)
         .collect();
+    draw(pool, count, seed)
+}
+
+/// `count` of `pool` drawn without replacement (a partial Fisher-Yates shuffle on stream 0
+/// of `seed`), in increasing order. The first m draws do not depend on `count` >= m, so a
+/// smaller subsample of the same pool is part of a larger one.
+pub(super) fn draw(mut pool: Vec<usize>, count: usize, seed: u64) -> Vec<usize> {
     let mut r = rng::stream(seed, 0);
     let m = count.min(pool.len());
     for i in 0..m {
@@ -162,9 +169,9 @@ pub fn verify(p: &EnvelopeProblem, s: &EnvelopeSolution, plays: bool) -> Verific
         });
         let (optimal, pseudo_pursuer, pseudo_evader) = if plays {
             (
-                p.play(k, ["optimal", "optimal"], false),
-                p.play(k, ["pseudo", "optimal"], false),
-                p.play(k, ["optimal", "pseudo"], false),
+                p.play(k, ["optimal", "optimal"], None),
+                p.play(k, ["pseudo", "optimal"], None),
+                p.play(k, ["optimal", "pseudo"], None),
             )
         } else {
             (None, None, None)

@@ -1,0 +1,110 @@
+//! The plays at one cell, given the Value field: each comparison law on both sides, the
+//! evidence of play where no extremal was found (and the cold solve it calls for), and the
+//! losses of each law against the optimal opponent at the cells of the loss subsample.
+//! Every cell's plays depend only on the field and the cell, so cells can be computed in
+//! any order, split into shards and journaled ([`CellPlays`] round-trips through serde).
+
+use serde::{Deserialize, Serialize};
+
+use super::attempt::Attempt;
+use super::{CellExtremal, CellMethod, EnvelopeProblem, Evidence, LawLoss, ValueField};
+
+/// The cold solve made after play at a cell without an extremal where a law captures.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ColdAfterPlay {
+    /// The extremal, where found (method [`CellMethod::ColdAfterPlay`]).
+    pub extremal: Option<CellExtremal>,
+    /// Why not, where not.
+    pub reason: Option<String>,
+    /// Its evaluations.
+    pub evaluations: usize,
+}
+
+/// The plays at one cell.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CellPlays {
+    /// Each comparison law's capture time with both sides on it, s.
+    pub laws: Vec<Option<f64>>,
+    /// The evidence of play, where the field has no extremal at the cell.
+    pub evidence: Option<Evidence>,
+    /// The cold solve after play, where made.
+    pub cold: Option<ColdAfterPlay>,
+    /// Each comparison law's losses, at the cells of the loss subsample (else empty).
+    pub losses: Vec<Option<LawLoss>>,
+    /// Plays of the evidence.
+    pub plays: usize,
+    /// Plays of the losses.
+    pub loss_plays: usize,
+}
+
+impl EnvelopeProblem {
+    /// The pursuer (and evader) laws of the evidence of play: the comparison laws, and
+    /// `optimal` with [`EnvelopeOptions::play_optimal`](super::EnvelopeOptions::play_optimal).
+    pub fn evidence_laws(&self) -> Vec<String> {
+        let mut set = self.options.laws.clone();
+        if self.options.play_optimal && !set.iter().any(|l| l == "optimal") {
+            set.push("optimal".to_string());
+        }
+        set
+    }
+
+    /// The plays at cell `k` given the Value field `field` (module docs).
+    pub fn cell_plays(&self, field: &ValueField, k: usize) -> CellPlays {
+        let laws = &self.options.laws;
+        if field.inside[k] {
+            return CellPlays {
+                laws: vec![Some(0.0); laws.len()],
+                evidence: None,
+                cold: None,
+                losses: Vec::new(),
+                plays: 0,
+                loss_plays: 0,
+            };
+        }
+        let diagonal: Vec<Option<f64>> = laws.iter().map(|l| self.play(k, [l, l], None)).collect();
+        let (mut evidence, mut cold, mut plays) = (None, None, 0);
+        if field.extremals[k].is_none() {
+            let (ev, n) = self.evidence(k, &self.evidence_laws(), &diagonal);
+            plays = n;
+            if ev.capturing.is_some() && !field.cold_tried[k] {
+                let (a, evaluations) = self.cold_at(k, CellMethod::ColdAfterPlay);
+                cold = Some(match a {
+                    Attempt::Found(e) => ColdAfterPlay {
+                        extremal: Some(e),
+                        reason: None,
+                        evaluations,
+                    },
+                    Attempt::Failed(why) => ColdAfterPlay {
+                        extremal: None,
+                        reason: Some(why),
+                        evaluations,
+                    },
+                });
+            }
+            evidence = Some(ev);
+        }
+        let (mut losses, mut loss_plays) = (Vec::new(), 0);
+        if field.loss_cells.binary_search(&k).is_ok() {
+            let value = field.extremals[k].expect("loss cells are captured").value;
+            losses = laws
+                .iter()
+                .map(|l| {
+                    loss_plays += 2;
+                    Some(LawLoss::new(
+                        value,
+                        self.play(k, [l.as_str(), "optimal"], Some(self.options.shoot)),
+                        self.play(k, ["optimal", l.as_str()], Some(self.options.shoot)),
+                    ))
+                })
+                .collect();
+        }
+        CellPlays {
+            laws: diagonal,
+            evidence,
+            cold,
+            losses,
+            plays,
+            loss_plays,
+        }
+    }
+}
