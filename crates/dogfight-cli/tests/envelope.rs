@@ -126,3 +126,172 @@ fn bad_input_is_one_line() {
     assert_bad_input(&a, "--threads");
     assert!(!out.exists(), "nothing is written on bad input");
 }
+
+fn envelope(args: &[&str]) -> std::process::Output {
+    let mut a = vec!["envelope"];
+    a.extend_from_slice(args);
+    dogfight(&a)
+}
+
+/// summary.json without its timings (the only part that depends on the machine).
+fn summary_of(dir: &std::path::Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(dir.join("summary.json")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v.as_object_mut().unwrap().remove("timings");
+    v
+}
+
+#[test]
+fn shards_and_resumption_give_the_bytes_of_one_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let whole = std::path::PathBuf::from(run(dir.path(), SCENARIO, "2", "whole"));
+    let scenario = dir.path().join("scenario.toml");
+    let sc = scenario.to_str().unwrap();
+    let csv = std::fs::read(whole.join("envelope.csv")).unwrap();
+    // Three shards, finished in a shuffled order, with different thread counts: only the
+    // run that completes the last one writes the outputs.
+    let parts = dir.path().join("parts");
+    let p = parts.to_str().unwrap();
+    for (shard, threads) in [("2/3", "1"), ("0/3", "2"), ("1/3", "1")] {
+        assert!(!parts.join("envelope.csv").exists());
+        let o = envelope(&[
+            "--scenario",
+            sc,
+            "--out",
+            p,
+            "--shard",
+            shard,
+            "--threads",
+            threads,
+        ]);
+        assert!(o.status.success(), "{shard}: {}", stderr(&o));
+    }
+    assert_eq!(std::fs::read(parts.join("envelope.csv")).unwrap(), csv);
+    assert_eq!(summary_of(&parts), summary_of(&whole));
+    // Finished work is not overwritten without --resume.
+    let o = envelope(&["--scenario", sc, "--out", p, "--shard", "1/3"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--resume"), "{}", stderr(&o));
+    // A journal cut inside a row (as by kill -9) and marked unfinished: --resume keeps
+    // the whole rows, computes the rest and gives the same files.
+    let cut = dir.path().join("cut");
+    std::fs::create_dir(&cut).unwrap();
+    let journal = std::fs::read_to_string(whole.join("plays.csv")).unwrap();
+    let keep = journal
+        .lines()
+        .take(6)
+        .map(|l| format!("{l}\n"))
+        .collect::<String>();
+    let partial = &journal[keep.len()..keep.len() + 20];
+    std::fs::write(cut.join("plays.csv"), format!("{keep}{partial}")).unwrap();
+    let meta = std::fs::read_to_string(whole.join("plays.csv.meta.json")).unwrap();
+    let meta = meta.replace("\"complete\": true", "\"complete\": false");
+    std::fs::write(cut.join("plays.csv.meta.json"), meta).unwrap();
+    let c = cut.to_str().unwrap();
+    let o = envelope(&["--scenario", sc, "--out", c, "--resume", "--threads", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read(cut.join("plays.csv")).unwrap(),
+        journal.as_bytes()
+    );
+    assert_eq!(std::fs::read(cut.join("envelope.csv")).unwrap(), csv);
+    assert_eq!(summary_of(&cut), summary_of(&whole));
+    // --resume of another envelope's journal is refused, naming what differs.
+    std::fs::write(
+        &scenario,
+        SCENARIO.replace("max_time = 20.0", "max_time = 21.0"),
+    )
+    .unwrap();
+    let o = envelope(&["--scenario", sc, "--out", c, "--resume"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("cannot resume"), "{}", stderr(&o));
+}
+
+#[test]
+fn kill_9_then_resume_loses_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let whole = std::path::PathBuf::from(run(dir.path(), SCENARIO, "1", "whole"));
+    let sc = dir.path().join("scenario.toml");
+    let out = dir.path().join("killed");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_dogfight"))
+        .args([
+            "envelope",
+            "--scenario",
+            sc.to_str().unwrap(),
+            "--threads",
+            "1",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Killed once the journal holds a row (or whenever the run ends first): either way
+    // --resume must finish with the same files.
+    let journal = out.join("plays.csv");
+    while child.try_wait().unwrap().is_none()
+        && std::fs::read_to_string(&journal).map_or(0, |t| t.lines().count()) < 3
+    {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    let o = envelope(&[
+        "--scenario",
+        sc.to_str().unwrap(),
+        "--resume",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in ["envelope.csv", "plays.csv", "envelope.svg"] {
+        assert_eq!(
+            std::fs::read(out.join(f)).unwrap(),
+            std::fs::read(whole.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+}
+
+#[test]
+fn a_progress_bar_is_drawn_on_a_terminal_only() {
+    let found = std::process::Command::new("script")
+        .arg("--version")
+        .output();
+    assert!(
+        found.is_ok_and(|o| o.status.success()),
+        "this test needs script(1) from util-linux (Debian: bsdutils) for a pseudo-terminal"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let plain = std::path::PathBuf::from(run(dir.path(), SCENARIO, "1", "plain"));
+    let out = dir.path().join("tty");
+    let cmd = format!(
+        "{} envelope --scenario {} --threads 1 --out {}",
+        env!("CARGO_BIN_EXE_dogfight"),
+        dir.path().join("scenario.toml").display(),
+        out.display()
+    );
+    let o = std::process::Command::new("script")
+        .args(["-qec", &cmd, "/dev/null"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let shown = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        shown.contains("/12 cells") && shown.contains("ETA"),
+        "{shown}"
+    );
+    // Not on a pipe, and the files are the same.
+    let quiet = envelope(&[
+        "--scenario",
+        dir.path().join("scenario.toml").to_str().unwrap(),
+        "--out",
+        dir.path().join("pipe").to_str().unwrap(),
+    ]);
+    assert!(!stderr(&quiet).contains("cells"), "{}", stderr(&quiet));
+    assert_eq!(
+        std::fs::read(out.join("envelope.csv")).unwrap(),
+        std::fs::read(plain.join("envelope.csv")).unwrap()
+    );
+}

@@ -31,7 +31,7 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
 
-use dogfight_core::study::envelope::verify;
+use dogfight_core::study::envelope::{assemble, verify, CellPlays, ValueField};
 use dogfight_core::study::envelope::{
     Axis, Cell, Class, EnvelopeOptions, EnvelopeProblem, EnvelopeSolution, EvaderStart, LawLoss,
     PursuerStart, Verification, LANDING_TOL, PLAY_TOL,
@@ -39,6 +39,8 @@ use dogfight_core::study::envelope::{
 use dogfight_core::Error;
 use serde::Deserialize;
 use serde_json::{json, Value};
+
+pub mod journal;
 
 use crate::plot::region::{render_chart_svg, Cells, Chart, Line, Mark};
 use crate::scenario::{Overrides, Scenario, ScenarioError};
@@ -244,16 +246,39 @@ pub struct Solved {
     pub verify_seconds: f64,
 }
 
-/// Solves and verifies `job` on a pool of `threads` (default: all cores); the results do
-/// not depend on it.
-pub fn solve_job(job: &EnvelopeJob, threads: Option<usize>) -> Result<Solved, PoolError> {
+/// A pool of `threads` (default: all cores).
+pub fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, PoolError> {
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         pool = pool.num_threads(n);
     }
-    let pool = pool.build().map_err(|e| PoolError(e.to_string()))?;
-    Ok(pool.install(|| {
-        let solution = job.problem.solve();
+    pool.build().map_err(|e| PoolError(e.to_string()))
+}
+
+/// Solves and verifies `job` on a pool of `threads` (default: all cores); the results do
+/// not depend on it.
+pub fn solve_job(job: &EnvelopeJob, threads: Option<usize>) -> Result<Solved, PoolError> {
+    let pool = pool(threads)?;
+    let solution = pool.install(|| job.problem.solve());
+    Ok(verify_job(job, solution, &pool))
+}
+
+/// The envelope from the Value field and every cell's plays (one run's or the shards'
+/// journals'), verified on `pool`.
+pub fn finish_job(
+    job: &EnvelopeJob,
+    field: &ValueField,
+    plays: Vec<CellPlays>,
+    plays_seconds: f64,
+    pool: &rayon::ThreadPool,
+) -> Solved {
+    let mut solution = assemble(&job.problem, field, plays);
+    solution.timings.plays = plays_seconds;
+    verify_job(job, solution, pool)
+}
+
+fn verify_job(job: &EnvelopeJob, solution: EnvelopeSolution, pool: &rayon::ThreadPool) -> Solved {
+    pool.install(|| {
         let clock = std::time::Instant::now();
         let verification = verify(&job.problem, &solution, job.verify_plays);
         Solved {
@@ -262,7 +287,7 @@ pub fn solve_job(job: &EnvelopeJob, threads: Option<usize>) -> Result<Solved, Po
             threads: pool.current_num_threads(),
             verify_seconds: clock.elapsed().as_secs_f64(),
         }
-    }))
+    })
 }
 
 /// The thread pool could not be built.

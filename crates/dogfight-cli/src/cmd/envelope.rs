@@ -1,11 +1,15 @@
-//! `dogfight envelope --scenario FILE.toml --out DIR [--threads N]`: the standard model's
-//! Value over a slice of starts (`dogfight_core::study::envelope`), written as
-//! `DIR/envelope.csv`, `DIR/summary.json` and `DIR/envelope.svg` / `.png`
-//! (`dogfight_io::envelope`).
+//! `dogfight envelope --scenario FILE.toml --out DIR [--threads N] [--shard i/n] [--resume]`:
+//! the standard model's Value over a slice of starts (`dogfight_core::study::envelope`),
+//! written as `DIR/envelope.csv`, `DIR/summary.json` and `DIR/envelope.svg` / `.png`
+//! (`dogfight_io::envelope`). Each cell's plays go to a resumable journal in DIR
+//! (`dogfight_io::envelope::journal`); with `--shard i/n` only the i-th part of them, and the
+//! run that completes the last shard writes the outputs.
 
 use dogfight_core::study::envelope::Class;
-use dogfight_io::envelope::{read_job, solve_job, summary, svg, write_csv};
+use dogfight_io::envelope::{finish_job, journal, pool, read_job, summary, svg, write_csv};
+use dogfight_io::sweep::{fill, Shard, SweepError};
 use serde_json::json;
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use crate::cmd::write_file;
@@ -31,6 +35,14 @@ pub struct EnvelopeArgs {
     /// Worker threads (default: all cores). The results do not depend on it.
     #[arg(long)]
     threads: Option<usize>,
+    /// Compute only the i-th (0-based) of n parts of the per-cell plays, into
+    /// DIR/plays.shard-i-of-n.csv; the run that completes the last part writes the outputs
+    /// (the same bytes as one unsharded run).
+    #[arg(long)]
+    shard: Option<String>,
+    /// Continue this envelope's journal in DIR after an interruption.
+    #[arg(long)]
+    resume: bool,
 }
 
 fn same_file(a: &Path, b: &Path) -> bool {
@@ -60,9 +72,54 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
             )));
         }
     }
+    let shard = match &a.shard {
+        Some(s) => Shard::parse(s).map_err(CliError::usage)?,
+        None => Shard::default(),
+    };
     std::fs::create_dir_all(&a.out)
         .map_err(|e| CliError::Failure(anyhow::anyhow!("--out {}: {e}", a.out.display())))?;
-    let run = solve_job(&job, a.threads).map_err(|e| CliError::Failure(e.into()))?;
+    // Finished work in the way is bad input (exit 2); a disk that fails is a failure.
+    let failure = |e: SweepError| match e {
+        SweepError::Io { ref source, .. } if source.kind() != std::io::ErrorKind::AlreadyExists => {
+            CliError::Failure(e.into())
+        }
+        other => CliError::usage(other),
+    };
+    let mut jl = journal::open(&job, &a.out, shard, a.resume).map_err(failure)?;
+    let pool = pool(a.threads).map_err(|e| CliError::Failure(e.into()))?;
+    let p = &job.problem;
+    let field = pool.install(|| p.value_field());
+    let rest = jl.remaining();
+    let bar = match std::io::stderr().is_terminal() {
+        true => indicatif::ProgressBar::new(rest.end - rest.start),
+        false => indicatif::ProgressBar::hidden(),
+    };
+    let style = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} cells  ETA {eta}");
+    bar.set_style(style.expect("template"));
+    let clock = std::time::Instant::now();
+    let threads = pool.current_num_threads();
+    let chunk = 16 * threads as u64;
+    fill(
+        &mut jl,
+        threads,
+        chunk,
+        |i| journal::compute(p, &field, i),
+        |n| bar.inc(n),
+    )
+    .map_err(failure)?;
+    bar.finish_and_clear();
+    let plays_seconds = clock.elapsed().as_secs_f64();
+    jl.finish().map_err(failure)?;
+    let Some(plays) = journal::read_all(&job, &a.out, shard.count).map_err(failure)? else {
+        println!(
+            "envelope: shard {}/{} complete in {}; the run completing the last shard writes the outputs",
+            shard.index,
+            shard.count,
+            a.out.display()
+        );
+        return Ok(());
+    };
+    let run = finish_job(&job, &field, plays, plays_seconds, &pool);
     let (sol, ver) = (&run.solution, &run.verification);
     let mut doc = summary(&job, sol, ver);
     doc["timings"] = json!({
