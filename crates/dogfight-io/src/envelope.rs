@@ -418,7 +418,7 @@ pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Val
             json!({
                 "cell": c.cell, "x": s.cells[c.cell].x, "y": s.cells[c.cell].y,
                 "value": t, "landing": c.landing, "landed": c.landed,
-                "cold_same": c.cold_same, "cold_value": c.cold_value,
+                "cold_same": c.cold_same, "cold_value": c.cold_value, "cold_folds": c.cold_folds,
                 "optimal": c.optimal, "optimal_ok": c.optimal_ok(t),
                 "pseudo_pursuer": c.pseudo_pursuer, "pseudo_pursuer_ok": c.pseudo_pursuer_ok(t),
                 "pseudo_evader": c.pseudo_evader, "pseudo_evader_ok": c.pseudo_evader_ok(t),

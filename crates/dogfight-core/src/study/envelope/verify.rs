@@ -24,6 +24,10 @@ pub struct Check {
     pub cold_same: bool,
     /// The cold solve's T, s.
     pub cold_value: Option<f64>,
+    /// The folds of the cold solve's extremal (`Shooter::solve` returns the first extremal
+    /// found, folds and all, where its search found none without a fold: then it is not the
+    /// envelope's, which is fold-free by the rule).
+    pub cold_folds: Option<usize>,
     /// Optimal vs optimal capture time, s.
     pub optimal: Option<f64>,
     /// Pseudo pursuer vs optimal evader capture time, s.
@@ -164,6 +168,7 @@ pub fn verify(p: &EnvelopeProblem, s: &EnvelopeSolution, plays: bool) -> Verific
             };
         let cold: Result<_, SolveError> = p.cold.solve(&start);
         let cold_value = cold.as_ref().ok().map(|c| c.duration);
+        let cold_folds = cold.as_ref().ok().and_then(|c| c.folds);
         let cold_same = cold.as_ref().is_ok_and(|c| {
             c.folds.is_none_or(|f| f == 0) && same_unknowns(&c.unknowns(), &e.unknowns())
         });
@@ -182,6 +187,7 @@ pub fn verify(p: &EnvelopeProblem, s: &EnvelopeSolution, plays: bool) -> Verific
             landed,
             cold_same,
             cold_value,
+            cold_folds,
             optimal,
             pseudo_pursuer,
             pseudo_evader,
