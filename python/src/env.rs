@@ -11,10 +11,9 @@ use std::sync::Mutex;
 use dogfight_core::episode::ValueStarts;
 use dogfight_core::model::{Control, Lift, Model, Standard};
 use dogfight_core::registry;
-use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record, Stop};
+use dogfight_core::solve::backward::{self, BackwardOptions, BackwardProblem, Record};
 use dogfight_core::solve::engage::{EngageOptions, EngageProblem, EngageSolution, Update};
 use dogfight_core::solve::open_loop::OpenLoop;
-use dogfight_core::solve::shoot::{ShootOptions, Shooter};
 use dogfight_core::solve::stepper::{End, Stepper};
 use dogfight_core::strategy::{Diagnostics, Strategy};
 use dogfight_core::sweep::TerminalRanges;
@@ -25,6 +24,7 @@ use pyo3::prelude::*;
 use rayon::prelude::*;
 
 use crate::api::game;
+use crate::value::fixed_value;
 use crate::{array, err, flight_row};
 
 /// Components of an observation (see `dogfight/envs/_spaces.py` for their meaning).
@@ -787,31 +787,5 @@ impl EnvBatch {
         }
         let a = PyArray1::from_vec(py, obs);
         Ok(a.reshape(vec![self.n, self.learners, OBS])?.into_any())
-    }
-}
-
-/// The Value of a given backward start: its T when the path completes without entering the
-/// capture sphere and has no fold (as `dogfight_core::episode`), else NaN.
-fn fixed_value(params: &GameParams, t: TerminalParams, d: f64) -> f64 {
-    let r = params.capture_radius;
-    let m = Standard::new(params);
-    let o = BackwardOptions {
-        record: Record::Ends,
-        ..BackwardOptions::default()
-    };
-    let Ok(bp) = BackwardProblem::new(m.clone(), t.terminal_state(r), r, d, o) else {
-        return f64::NAN;
-    };
-    let sol = backward::solve(&bp);
-    if sol.stop != Stop::Completed || sol.entered_capture_sphere.is_some() {
-        return f64::NAN;
-    }
-    let Ok(sh) = Shooter::new(m, r, ShootOptions::default()) else {
-        return f64::NAN;
-    };
-    let s = t.to_array();
-    match sh.count_folds(&[s[0], s[1], s[2], s[3], s[4], s[5], s[6], d]) {
-        Some(0) => sol.duration,
-        _ => f64::NAN,
     }
 }

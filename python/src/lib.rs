@@ -15,6 +15,7 @@ use pyo3::types::PyDict;
 mod api;
 mod batch;
 mod env;
+mod value;
 
 create_exception!(
     _core,
