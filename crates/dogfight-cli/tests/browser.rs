@@ -190,24 +190,20 @@ function check() {
 document.fonts.ready.then(check);
 "#;
 
-#[test]
-#[ignore = "needs chromium (apt-get install chromium)"]
-fn appendix_c_text_lies_inside_each_figure_in_chromium() {
-    let browser = chromium();
-    let ch7 = chapter7::run(&GameParams::default()).unwrap();
-    let figs = figures::appendix_c(&ch7).unwrap();
-    assert_eq!(figs.len(), 28);
+/// Lays out every `(name, svg)` in Chromium, with a control label that leaves its canvas,
+/// and asserts the control is caught, every text was measured and none of the figures'
+/// leaves its viewBox.
+fn assert_text_inside_in_chromium(browser: &str, figs: &[(String, String)]) {
     let mut page =
         String::from("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"></head><body>\n");
-    for f in &figs {
-        let svg = f.svg.trim_start();
+    for (stem, svg) in figs {
+        let svg = svg.trim_start();
         let svg = svg
             .strip_prefix("<?xml")
             .and_then(|s| s.split_once("?>"))
             .map_or(svg, |(_, rest)| rest.trim_start());
         page.push_str(&format!(
-            "<div class=\"fig\" data-name=\"{}\">\n{svg}\n</div>\n",
-            f.stem
+            "<div class=\"fig\" data-name=\"{stem}\">\n{svg}\n</div>\n"
         ));
     }
     // A control: a label that does leave its canvas must be reported, so that a check that
@@ -224,7 +220,7 @@ fn appendix_c_text_lies_inside_each_figure_in_chromium() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("layout.html");
     std::fs::write(&path, &page).unwrap();
-    let dom = dump_dom(&browser, &format!("file://{}", path.display()));
+    let dom = dump_dom(browser, &format!("file://{}", path.display()));
     let json = dom
         .split_once("RESULT")
         .and_then(|(_, rest)| rest.split_once("END"))
@@ -237,9 +233,9 @@ fn appendix_c_text_lies_inside_each_figure_in_chromium() {
         .replace("&gt;", ">")
         .replace("&amp;", "&");
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
-    assert_eq!(v["svgs"], 29);
+    assert_eq!(v["svgs"], figs.len() + 1);
     let texts = v["texts"].as_u64().unwrap();
-    let in_figures: usize = figs.iter().map(|f| f.svg.matches("<text").count()).sum();
+    let in_figures: usize = figs.iter().map(|f| f.1.matches("<text").count()).sum();
     assert_eq!(
         texts as usize,
         in_figures + 1,
@@ -264,4 +260,52 @@ fn appendix_c_text_lies_inside_each_figure_in_chromium() {
         "{} text elements leave their figure:\n{figures_outside:#?}",
         figures_outside.len()
     );
+}
+
+#[test]
+#[ignore = "needs chromium (apt-get install chromium)"]
+fn appendix_c_text_lies_inside_each_figure_in_chromium() {
+    let browser = chromium();
+    let ch7 = chapter7::run(&GameParams::default()).unwrap();
+    let figs = figures::appendix_c(&ch7).unwrap();
+    assert_eq!(figs.len(), 28);
+    let figs: Vec<(String, String)> = figs
+        .iter()
+        .map(|f| (f.stem.clone(), f.svg.clone()))
+        .collect();
+    assert_text_inside_in_chromium(&browser, &figs);
+}
+
+/// The envelope's figures (the Value, the vectogram difference, each law's loss) of a small
+/// slice with two comparison laws whose names are long in the legend.
+#[test]
+#[ignore = "needs chromium (apt-get install chromium)"]
+fn envelope_text_lies_inside_each_figure_in_chromium() {
+    let browser = chromium();
+    let job = dogfight_io::envelope::job_from_toml(
+        r#"
+[pursuer]
+k_t = 20.0
+cl_max = 1.0
+[envelope]
+pursuer = { v = 1000.0, gamma = 0.0 }
+evader = { v = 900.0, gamma = 0.0, chi = 2.5, dz = 500.0 }
+x = { min = 6000.0, max = 18000.0, n = 4 }
+y = { min = -6000.0, max = 6000.0, n = 3 }
+max_time = 20.0
+laws = ["pseudo", "pure-pursuit"]
+play_optimal = false
+seed_stride = 3
+verify_samples = 0
+"#,
+        "small.toml",
+    )
+    .unwrap();
+    let solution = job.problem.solve();
+    let figs: Vec<(String, String)> = dogfight_io::plot::envelope::figures(&job.problem, &solution)
+        .iter()
+        .map(|f| (f.stem.clone(), f.svg()))
+        .collect();
+    assert_eq!(figs.len(), 4);
+    assert_text_inside_in_chromium(&browser, &figs);
 }

@@ -1,23 +1,20 @@
 //! `dogfight envelope --scenario FILE.toml --out DIR [--threads N]`: the standard model's
 //! Value over a slice of starts (`dogfight_core::study::envelope`), written as
-//! `DIR/envelope.csv`, `DIR/summary.json` and `DIR/envelope.svg` / `.png`
-//! (`dogfight_io::envelope`).
+//! `DIR/envelope.csv`, `DIR/summary.json` (`dogfight_io::envelope`) and the figures
+//! `DIR/STEM.svg` / `.png` (`dogfight_io::plot::envelope`: the Value, the vectogram
+//! difference, each law's loss).
 
 use dogfight_core::study::envelope::Class;
-use dogfight_io::envelope::{read_job, solve_job, summary, svg, write_csv};
+use dogfight_io::envelope::{read_job, solve_job, summary, write_csv};
+use dogfight_io::plot::envelope::{figures, stems};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
 use crate::cmd::write_file;
 use crate::error::{CliError, Result};
 
-/// The files written into `--out`.
-pub const OUTPUTS: [&str; 4] = [
-    "envelope.csv",
-    "summary.json",
-    "envelope.svg",
-    "envelope.png",
-];
+/// The tables written into `--out` (the figures' names follow the laws: [`stems`]).
+pub const OUTPUTS: [&str; 2] = ["envelope.csv", "summary.json"];
 
 #[derive(clap::Args)]
 pub struct EnvelopeArgs {
@@ -25,7 +22,8 @@ pub struct EnvelopeArgs {
     /// game, pursuer, evader, integrator and limits tables.
     #[arg(long)]
     scenario: PathBuf,
-    /// Output directory (created): envelope.csv, summary.json, envelope.svg and .png.
+    /// Output directory (created): envelope.csv, summary.json and the figures (SVG and
+    /// PNG): envelope (the Value), envelope_vectogram_difference, envelope_loss_LAW.
     #[arg(long)]
     out: PathBuf,
     /// Worker threads (default: all cores). The results do not depend on it.
@@ -52,7 +50,11 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
             a.out.display()
         )));
     }
-    for f in OUTPUTS {
+    let mut names: Vec<String> = OUTPUTS.iter().map(|s| s.to_string()).collect();
+    for stem in stems(&job.problem.options().laws) {
+        names.extend([format!("{stem}.svg"), format!("{stem}.png")]);
+    }
+    for f in &names {
         if same_file(&a.out.join(f), &a.scenario) {
             return Err(CliError::usage(format!(
                 "--out: writing {f} would overwrite the scenario '{}'",
@@ -78,18 +80,21 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
         use std::io::Write;
         w.write_all(b"\n").map_err(serde_json::Error::io)
     })?;
-    let picture = svg(&job.problem, sol);
-    write_file("--out", &a.out.join(OUTPUTS[2]), |w| {
-        use std::io::Write;
-        w.write_all(picture.as_bytes())
-    })?;
-    match dogfight_io::plot::render_png(&picture) {
-        Ok(png) => write_file("--out", &a.out.join(OUTPUTS[3]), |w| {
+    for fig in figures(&job.problem, sol) {
+        let picture = fig.svg();
+        let path = a.out.join(format!("{}.svg", fig.stem));
+        write_file("--out", &path, |w| {
             use std::io::Write;
-            w.write_all(&png)
-        })?,
-        Err(dogfight_io::plot::PlotError::PngUnsupported) => {}
-        Err(e) => return Err(CliError::Failure(anyhow::anyhow!("envelope.png: {e}"))),
+            w.write_all(picture.as_bytes())
+        })?;
+        match dogfight_io::plot::render_png(&picture) {
+            Ok(png) => write_file("--out", &path.with_extension("png"), |w| {
+                use std::io::Write;
+                w.write_all(&png)
+            })?,
+            Err(dogfight_io::plot::PlotError::PngUnsupported) => {}
+            Err(e) => return Err(CliError::Failure(anyhow::anyhow!("{}.png: {e}", fig.stem))),
+        }
     }
     let pct = |c: Class| 100.0 * sol.share(c);
     println!(

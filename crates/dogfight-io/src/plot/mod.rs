@@ -57,6 +57,7 @@
 //!   origin, with a line to the floor.
 
 pub mod appendix;
+pub mod envelope;
 pub mod figure;
 mod labels;
 mod project;

@@ -28,6 +28,12 @@ pub struct Cells {
     pub codes: Vec<u8>,
     /// (code, fill colour, legend label) for each code drawn.
     pub palette: Vec<(u8, String, String)>,
+    /// Codes listed in the legend even where no cell has them (the bins of a colour
+    /// scale); the other codes are listed only where some cell has them.
+    pub keep: Vec<u8>,
+    /// The cells' outer edges `[x0, x1, y0, y1]` in data units, where they cover only part
+    /// of the chart (None: the chart's ranges).
+    pub extent: Option<[f64; 4]>,
 }
 
 /// A polyline.
@@ -186,8 +192,10 @@ pub fn render_chart_svg(c: &Chart) -> String {
     }
     if let Some(cells) = &c.cells {
         let (nx, ny) = (cells.nx.max(1), cells.ny.max(1));
-        let cw = pw / nx as f64;
-        let ch = ph / ny as f64;
+        let [ex0, ex1, ey0, ey1] = cells.extent.unwrap_or([x0, x1, y0, y1]);
+        let (left, bottom) = (sx(ex0), sy(ey0));
+        let cw = (sx(ex1) - left) / nx as f64;
+        let ch = (bottom - sy(ey1)) / ny as f64;
         let _ = writeln!(s, r#"<g class="cells" clip-path="url(#plot)">"#);
         for j in 0..ny {
             // run-length encode each row to keep the file small
@@ -202,8 +210,8 @@ pub fn render_chart_svg(c: &Chart) -> String {
                     let _ = writeln!(
                         s,
                         r#"<rect class="cell c{code}" x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="{color}"/>"#,
-                        LEFT + i as f64 * cw,
-                        TOP + ph - (j + 1) as f64 * ch,
+                        left + i as f64 * cw,
+                        bottom - (j + 1) as f64 * ch,
                         (k - i) as f64 * cw + 0.3,
                         ch + 0.3
                     );
@@ -320,7 +328,7 @@ pub fn render_chart_svg(c: &Chart) -> String {
     let _ = writeln!(s, r#"<g class="legend">"#);
     if let Some(cells) = &c.cells {
         for (code, color, label) in &cells.palette {
-            if !cells.codes.contains(code) {
+            if !cells.codes.contains(code) && !cells.keep.contains(code) {
                 continue;
             }
             let _ = writeln!(

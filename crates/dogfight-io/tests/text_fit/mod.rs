@@ -349,3 +349,55 @@ fn charts_keep_their_text_on_the_page() {
         }
     }
 }
+
+/// A small envelope (4 x 3 starts, two comparison laws), solved.
+fn small_envelope() -> (
+    dogfight_io::envelope::EnvelopeJob,
+    dogfight_core::study::envelope::EnvelopeSolution,
+) {
+    let job = dogfight_io::envelope::job_from_toml(
+        r#"
+[pursuer]
+k_t = 20.0
+cl_max = 1.0
+[envelope]
+pursuer = { v = 1000.0, gamma = 0.0 }
+evader = { v = 900.0, gamma = 0.0, chi = 2.5, dz = 500.0 }
+x = { min = 6000.0, max = 18000.0, n = 4 }
+y = { min = -6000.0, max = 6000.0, n = 3 }
+max_time = 20.0
+laws = ["pseudo", "pure-pursuit"]
+play_optimal = false
+seed_stride = 3
+verify_samples = 0
+"#,
+        "small.toml",
+    )
+    .unwrap();
+    let solution = job.problem.solve();
+    (job, solution)
+}
+
+#[test]
+fn envelope_figures_keep_their_text_on_the_page() {
+    let (job, s) = small_envelope();
+    let figs = dogfight_io::plot::envelope::figures(&job.problem, &s);
+    let stems: Vec<&str> = figs.iter().map(|f| f.stem.as_str()).collect();
+    assert_eq!(
+        stems,
+        [
+            "envelope",
+            "envelope_vectogram_difference",
+            "envelope_loss_pseudo",
+            "envelope_loss_pure-pursuit"
+        ]
+    );
+    for f in &figs {
+        let svg = f.svg();
+        assert_on_page(&svg, &f.stem);
+        // Units on the axes and in the notes, the pursuer and the sphere drawn.
+        for needle in ["ft", "pursuer", "capture sphere", "scale bar"] {
+            assert!(svg.contains(needle), "{}: no '{needle}'", f.stem);
+        }
+    }
+}

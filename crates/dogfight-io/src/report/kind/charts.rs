@@ -98,6 +98,8 @@ pub fn slice_chart(region: &Region, slice: &Slice) -> Chart {
             ny: ta.n,
             codes: slice.cells.iter().map(|c| c.class.class.code()).collect(),
             palette: palette(),
+            keep: Vec::new(),
+            extent: None,
         }),
         lines: surface_lines(&slice.surface, region.d, "#000000", ""),
         marks: vec![],
