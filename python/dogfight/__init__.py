@@ -8,7 +8,8 @@ Solvers (NumPy results with the field names of the ``dogfight`` command line's J
 - :func:`simulate`: forward engagements of feedback laws (Ch. VII);
 - :func:`solve`: the minimax extremal through a given start, by shooting (Ch. IV, VIII);
 - :func:`backward_batch`: many backward paths at once, in parallel (``sweep backward``);
-- :func:`capture_region`: the vectogram game of kind over a grid (Eq. 6-95).
+- :func:`capture_region`: the vectogram game of kind over a grid (Eq. 6-95);
+- :func:`envelope`: the standard model's Value over a slice of starts (``dogfight envelope``).
 
 Environments (registered with Gymnasium on import): ``gymnasium.make(
 "dogfight/PursuitEvasion-v0")`` and its native vector form, and the PettingZoo
@@ -17,6 +18,7 @@ Environments (registered with Gymnasium on import): ``gymnasium.make(
 
 from ._core import Error
 from ._thesis import THESIS_RUNS
+from ._envelope import Envelope, envelope
 from ._api import (
     backward,
     backward_batch,
@@ -41,6 +43,8 @@ __all__ = [
     "backward",
     "backward_batch",
     "capture_region",
+    "envelope",
+    "Envelope",
     "random_terminals",
     "simulate",
     "solve",

@@ -1,6 +1,6 @@
 """Type stubs of the Rust extension module ``dogfight._core`` (python/src/*.rs)."""
 
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -53,6 +53,15 @@ def capture_region(
     v_t: Tuple[float, float, int],
 ) -> Dict[str, Any]: ...
 def strategies() -> List[Tuple[str, List[str], str]]: ...
+def envelope(
+    scenario: Union[str, Dict[str, Any]],
+    threads: Optional[int] = ...,
+) -> Dict[str, Any]:
+    """``dogfight envelope`` without the files: keys ``x``, ``y`` (the axes), flat per-cell
+    arrays in the order of envelope.csv (x fastest) ``cell_x``, ``cell_y``, ``class``,
+    ``value``, ``folds``, ``s`` (N, 7), ``method``, ``wave``, ``reason``, ``capturing_law``,
+    ``law_times`` (N, len(laws)), ``vectogram`` (Eq. 6-95); ``laws``; ``summary`` (the text of
+    summary.json)."""
 
 class EnvBatch:
     def __init__(

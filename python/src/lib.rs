@@ -15,6 +15,7 @@ use pyo3::types::PyDict;
 mod api;
 mod batch;
 mod env;
+mod envelope;
 
 create_exception!(
     _core,
@@ -86,5 +87,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     api::register(m)?;
     batch::register(m)?;
     env::register(m)?;
+    envelope::register(m)?;
     Ok(())
 }
