@@ -146,3 +146,34 @@ fn figures_come_from_the_solution_and_not_the_threads() {
         "no law failed to capture at a captured start: the test does not test that"
     );
 }
+
+/// `--parquet` writes envelope.parquet beside envelope.csv with the feature, and without it
+/// is one line of bad input before any work.
+#[test]
+fn parquet_flag_writes_or_says_what_is_missing() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scenario.toml");
+    std::fs::write(&path, SCENARIO).unwrap();
+    let out = dir.path().join("out");
+    let args = [
+        "envelope",
+        "--scenario",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--parquet",
+    ];
+    if cfg!(feature = "parquet") {
+        let o = dogfight(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let bytes = std::fs::read(out.join("envelope.parquet")).unwrap();
+        assert!(bytes.starts_with(b"PAR1") && bytes.ends_with(b"PAR1"));
+        assert!(out.join("envelope.csv").is_file());
+    } else {
+        common::assert_bad_input(
+            &args,
+            "--parquet: Parquet output needs the `parquet` feature",
+        );
+        assert!(!out.exists(), "no work before the error");
+    }
+}

@@ -5,6 +5,7 @@
 
 pub mod acmi;
 pub mod envelope;
+pub mod envelope_parquet;
 pub mod initial;
 pub mod input;
 pub mod markup;

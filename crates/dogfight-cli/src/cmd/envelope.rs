@@ -6,6 +6,7 @@
 
 use dogfight_core::study::envelope::Class;
 use dogfight_io::envelope::{read_job, solve_job, summary, write_csv};
+use dogfight_io::envelope_parquet;
 use dogfight_io::plot::envelope::{figures, stems};
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -29,6 +30,10 @@ pub struct EnvelopeArgs {
     /// Worker threads (default: all cores). The results do not depend on it.
     #[arg(long)]
     threads: Option<usize>,
+    /// Also write envelope.parquet: envelope.csv's columns, typed and compressed (needs the
+    /// `parquet` feature).
+    #[arg(long)]
+    parquet: bool,
 }
 
 fn same_file(a: &Path, b: &Path) -> bool {
@@ -44,6 +49,12 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
     if a.threads == Some(0) {
         return Err(CliError::usage("--threads: must be at least 1"));
     }
+    if a.parquet && !envelope_parquet::AVAILABLE {
+        return Err(CliError::usage(format!(
+            "--parquet: {}",
+            envelope_parquet::UNAVAILABLE
+        )));
+    }
     if a.out.exists() && !a.out.is_dir() {
         return Err(CliError::usage(format!(
             "--out: '{}' exists and is not a directory",
@@ -51,6 +62,7 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
         )));
     }
     let mut names: Vec<String> = OUTPUTS.iter().map(|s| s.to_string()).collect();
+    names.push("envelope.parquet".to_string());
     for stem in stems(&job.problem.options().laws) {
         names.extend([format!("{stem}.svg"), format!("{stem}.png")]);
     }
@@ -75,6 +87,11 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
         "verification_seconds": run.verify_seconds,
     });
     write_file("--out", &a.out.join(OUTPUTS[0]), |w| write_csv(w, sol))?;
+    if a.parquet {
+        let path = a.out.join("envelope.parquet");
+        envelope_parquet::write_parquet(&path, sol)
+            .map_err(|e| CliError::Failure(anyhow::anyhow!("--out {}: {e}", path.display())))?;
+    }
     write_file("--out", &a.out.join(OUTPUTS[1]), |w| {
         serde_json::to_writer_pretty(&mut *w, &doc)?;
         use std::io::Write;
