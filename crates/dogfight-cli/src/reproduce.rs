@@ -1,7 +1,7 @@
 //! `dogfight reproduce`: Chapter VII of the thesis reproduced. The studies are computed by
 //! `dogfight_core::study` (each case once), rendered by `dogfight_io::report`, and written
 //! under DIR: report.md, index.html, results.json, optimal.json, the CSV files, the figures
-//! of Appendix C and the game-of-kind pictures.
+//! of Appendix C, the game-of-kind pictures and the engagement envelope (`envelope/`).
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -51,16 +51,21 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
     let optimal = optimal_play::run(&shooter, r, &ch7.starts());
     let random = random_starts::run(&shooter, r, &random_starts::Config::default());
     let optimal_seconds = t0.elapsed().as_secs_f64();
+    let t1 = Instant::now();
+    let envelope = report::envelope::EnvelopeStudy::run(&ch7)?;
+    let envelope_seconds = t1.elapsed().as_secs_f64();
     let rep = Reproduction {
         chapter7: &ch7,
         capture_region: &kind,
         optimal: &optimal,
         random: &random,
+        envelope: Some(&envelope),
         version: env!("CARGO_PKG_VERSION"),
     };
     let prov = Provenance {
         optimal_seconds,
         total_seconds: clock.elapsed().as_secs_f64(),
+        envelope_seconds,
     };
     let files = report::files(&rep, &prov, true)?;
     crate::figures::write(&a.out, &files)?;

@@ -115,6 +115,22 @@ fn index_html_loads_in_headless_chromium() {
         );
     }
     assert_eq!(dom.matches("<figure id=\"fig").count(), 28);
+    // The engagement envelope's figures (the Value, the vectogram difference, each law's
+    // loss), once each.
+    for stem in [
+        "envelope",
+        "envelope_vectogram_difference",
+        "envelope_loss_pseudo",
+        "envelope_loss_pure-pursuit",
+    ] {
+        assert_eq!(
+            dom.matches(&format!("<figure id=\"envelope-{stem}\">"))
+                .count(),
+            1,
+            "{stem} in the DOM"
+        );
+    }
+    assert!(dom.contains("Engagement envelope at the Runs"));
     assert!(dom.matches("<svg").count() >= 28);
     assert!(dom.contains("Chapter VII reproduced"));
 

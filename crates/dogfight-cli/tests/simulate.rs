@@ -256,6 +256,20 @@ fn reproduce_writes_report_and_results() {
     // dogfight-core tests/study); here the files and their fields.
     let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
     assert!(report.starts_with("# Chapter VII reproduced"));
+    // The engagement envelope at the Runs' speeds: its section, table and figures.
+    assert!(report.contains("## Engagement envelope at the Runs' speeds"));
+    let env: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("envelope/summary.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(env["grid"]["cells"], 441);
+    for f in [
+        "envelope.csv",
+        "envelope.svg",
+        "envelope_vectogram_difference.svg",
+    ] {
+        assert!(dir.path().join("envelope").join(f).is_file(), "{f}");
+    }
     // stdout: a short summary, not the report
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(out.lines().count() < 20 && out.contains("Run 4"), "{out}");

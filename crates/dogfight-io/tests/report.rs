@@ -88,6 +88,7 @@ impl Studies {
             capture_region: &self.kind,
             optimal: &self.optimal,
             random: &self.random,
+            envelope: None,
             version: "test",
         }
     }
@@ -111,10 +112,12 @@ fn the_text_is_the_same_from_run_to_run() {
     let p1 = Provenance {
         optimal_seconds: 1.0,
         total_seconds: 2.0,
+        ..Default::default()
     };
     let p2 = Provenance {
         optimal_seconds: 3.5,
         total_seconds: 7.25,
+        ..Default::default()
     };
     // one value rendered twice: the same bytes
     let d1 = report::document(&r, &figs, &p1);

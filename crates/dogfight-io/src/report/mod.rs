@@ -5,6 +5,7 @@
 //! block, so that everything else is the same from run to run.
 
 pub mod chapter7;
+pub mod envelope;
 pub mod figures;
 pub mod html;
 pub mod json;
@@ -100,6 +101,8 @@ pub struct Reproduction<'a> {
     pub optimal: &'a OptimalPlay,
     /// The random starts.
     pub random: &'a RandomStarts,
+    /// The engagement envelope at the Runs' speeds, if computed.
+    pub envelope: Option<&'a envelope::EnvelopeStudy>,
     /// The program's version.
     pub version: &'a str,
 }
@@ -111,6 +114,8 @@ pub struct Provenance {
     pub optimal_seconds: f64,
     /// Wall-clock time of the whole reproduction so far, s.
     pub total_seconds: f64,
+    /// Wall-clock time of the engagement envelope (solve and verification), s.
+    pub envelope_seconds: f64,
 }
 
 fn run2_start_d(r: &Reproduction) -> Option<f64> {
@@ -195,7 +200,8 @@ fn figures_section(figs: &[figures::FigureFile]) -> Section {
 
 /// The report as a document: a five-line summary under the title, the parameters and
 /// terminal conditions, Chapter VII (the pseudo law as printed and under the validity rule),
-/// optimal play and the game of kind, the figures, and the provenance block.
+/// optimal play and the game of kind, the engagement envelope (if computed), the figures,
+/// and the provenance block.
 pub fn document(
     r: &Reproduction,
     figs: &[figures::FigureFile],
@@ -210,10 +216,29 @@ pub fn document(
         run3_miss: th.run3_closest_approach - ch7.settings.params.capture_radius,
     };
     let mut prov = vec![optimal::provenance(r.random)];
+    let mut sections = vec![
+        chapter7::parameters(ch7),
+        chapter7::capture_times(ch7),
+        chapter7::printed_and_valid(ch7),
+        chapter7::open_loop_distance(ch7),
+        chapter7::sensitivity(ch7),
+        chapter7::backward(ch7),
+        findings(r),
+        kind::section(r.capture_region, &quotes),
+        optimal::section(r.optimal, r.random),
+    ];
+    sections.extend(r.envelope.map(envelope::section));
+    sections.push(figures_section(figs));
     prov.push(format!(
         "- wall-clock time of the optimal-play and random-start studies: {:.1} s",
         provenance.optimal_seconds
     ));
+    if r.envelope.is_some() {
+        prov.push(format!(
+            "- wall-clock time of the engagement envelope (solve and verification): {:.1} s",
+            provenance.envelope_seconds
+        ));
+    }
     prov.push(format!(
         "- wall-clock time of the reproduction: {:.1} s",
         provenance.total_seconds
@@ -228,18 +253,7 @@ pub fn document(
             chapter7::summary(ch7, run2_start_d(r)),
             r.version
         ),
-        sections: vec![
-            chapter7::parameters(ch7),
-            chapter7::capture_times(ch7),
-            chapter7::printed_and_valid(ch7),
-            chapter7::open_loop_distance(ch7),
-            chapter7::sensitivity(ch7),
-            chapter7::backward(ch7),
-            findings(r),
-            kind::section(r.capture_region, &quotes),
-            optimal::section(r.optimal, r.random),
-            figures_section(figs),
-        ],
+        sections,
         provenance: prov,
     }
 }
@@ -289,6 +303,9 @@ pub fn files(
         }
     }
     out.extend(kind::study_files(r.capture_region, png)?);
+    if let Some(e) = r.envelope {
+        out.extend(envelope::study_files(e, png)?);
+    }
     let doc = document(r, &figs, provenance);
     out.push(File::new("report.md", doc.to_markdown().into_bytes()));
     out.push(File::new("index.html", html::page(&doc).into_bytes()));
