@@ -14,6 +14,9 @@ from ._results import _Table
 
 Scenario = Union[str, "os.PathLike[str]", Mapping[str, Any]]
 
+#: Each law's losses against the optimal opponent, columns ``NAME_LAW`` of envelope.csv.
+LOSS_COLUMNS = ("pursuer_loss", "evader_loss", "pursuer_time", "evader_time")
+
 #: The classes of a start, in the order of ``summary.json``.
 CLASS_NAMES = ("captured", "late", "inside", "not_captured", "undetermined")
 
@@ -41,7 +44,12 @@ class Envelope(_Table):
       within max_time; also ``self["law_NAME"]``;
     - ``vectogram``: the vectogram model's closed-form Value from the start (Eq. 6-95 with
       F = k_D V^2 C_Lmax at the start speeds, Eq. 7-6, as the pseudo law takes it), and
-      ``vectogram_minus_value``.
+      ``vectogram_minus_value``;
+    - at the cells of the loss subsample (NaN elsewhere), each law's losses against the
+      optimal opponent: ``self["pursuer_loss_NAME"]`` (t_P - Value: the law pursuing the
+      optimal evader, NaN where it did not capture within max_time), ``evader_loss_NAME``
+      (Value - t_E: the optimal pursuer against the law evading), and the capture times
+      ``pursuer_time_NAME``, ``evader_time_NAME``.
 
     ``summary`` is ``summary.json`` as a dict (class shares, methods, gaps, the
     verification; ``timings`` the only part that depends on the machine). ``columns()``,
@@ -72,6 +80,9 @@ class Envelope(_Table):
             self._flat[f"law_{name}"] = d["law_times"][:, k].copy()
         self._flat["vectogram"] = d["vectogram"]
         self._flat["vectogram_minus_value"] = d["vectogram"] - d["value"]
+        for k, name in enumerate(self.laws):
+            for m, c in enumerate(LOSS_COLUMNS):
+                self._flat[f"{c}_{name}"] = d["losses"][:, k, m].copy()
         self.s: np.ndarray = d["s"].reshape(shape + (7,))
         self.law_times: Dict[str, np.ndarray] = {
             name: self[f"law_{name}"] for name in self.laws
@@ -96,18 +107,14 @@ class Envelope(_Table):
 
     def columns(self) -> Dict[str, np.ndarray]:
         """The columns of ``envelope.csv``: ``x, y, class, value, folds, s1..s7, method``,
-        then ``wave, reason, capturing_law``, ``law_NAME`` per law, ``vectogram`` and
-        ``vectogram_minus_value``; a row per start, x fastest. Missing numbers are NaN
+        then ``wave, reason, capturing_law``, ``law_NAME`` per law, ``vectogram``,
+        ``vectogram_minus_value``, and per law the four loss columns; a row per start, x fastest. Missing numbers are NaN
         (``folds`` and ``wave`` as floats for that), missing text "" ."""
         out: Dict[str, np.ndarray] = {}
         for k, v in self._flat.items():
             if k in ("folds", "wave"):
                 v = np.where(v < 0, np.nan, v.astype(np.float64))
-            if k == "vectogram_minus_value":
-                continue
             out[k] = v
-        # In the CSV's order: the difference last.
-        out["vectogram_minus_value"] = self._flat["vectogram_minus_value"]
         return out
 
     def share(self, cls: str) -> float:

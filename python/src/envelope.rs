@@ -115,12 +115,22 @@ fn result<'py>(
     let ext = |c: &Cell| c.extremal;
     let mut terminal = Vec::with_capacity(7 * n);
     let mut laws = Vec::with_capacity(l * n);
+    let mut losses = Vec::with_capacity(4 * l * n);
     for c in &s.cells {
         match ext(c) {
             Some(e) => terminal.extend(e.terminal),
             None => terminal.extend([f64::NAN; 7]),
         }
         laws.extend(c.laws.iter().map(|t| opt(*t)));
+        for k in 0..l {
+            let x = c.losses.get(k).copied().flatten();
+            losses.extend([
+                opt(x.and_then(|x| x.pursuer_loss)),
+                opt(x.and_then(|x| x.evader_loss)),
+                opt(x.and_then(|x| x.pursuer_time)),
+                opt(x.and_then(|x| x.evader_time)),
+            ]);
+        }
     }
     let ints = |f: &dyn Fn(&Cell) -> i64| -> Vec<i64> { s.cells.iter().map(f).collect() };
     let floats = |f: &dyn Fn(&Cell) -> f64| -> Vec<f64> { s.cells.iter().map(f).collect() };
@@ -175,6 +185,7 @@ fn result<'py>(
             ),
             ("laws", PyList::new(py, &s.laws)?.into_any()),
             ("law_times", array(py, laws, &[n, l])?),
+            ("losses", array(py, losses, &[n, l, 4])?),
             (
                 "vectogram",
                 PyArray1::from_vec(py, floats(&|c| opt(c.vectogram))).into_any(),
@@ -202,8 +213,11 @@ fn envelope<'py>(
     doc["timings"] = serde_json::json!({
         "threads": run.threads,
         "value_seconds": sol.timings.value,
-        "evidence_seconds": sol.timings.evidence,
-        "comparison_seconds": sol.timings.comparison,
+        "plays_seconds": sol.timings.plays,
+        "warm_found_thread_seconds": sol.timings.warm_found,
+        "warm_failed_thread_seconds": sol.timings.warm_failed,
+        "cold_found_thread_seconds": sol.timings.cold_found,
+        "cold_failed_thread_seconds": sol.timings.cold_failed,
         "verification_seconds": run.verify_seconds,
     });
     let text = serde_json::to_string(&doc).map_err(err)?;

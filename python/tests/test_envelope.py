@@ -23,6 +23,7 @@ max_time = 20.0
 laws = ["pseudo", "pure-pursuit"]
 play_optimal = false
 seed_stride = 3
+loss_samples = 2
 verify_samples = 2
 verify_plays = false
 """
@@ -38,6 +39,7 @@ DICT = {
         "laws": ["pseudo", "pure-pursuit"],
         "play_optimal": False,
         "seed_stride": 3,
+        "loss_samples": 2,
         "verify_samples": 2,
         "verify_plays": False,
     },

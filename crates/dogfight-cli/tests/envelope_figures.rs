@@ -21,6 +21,7 @@ max_time = 20.0
 laws = ["pseudo", "pure-pursuit"]
 play_optimal = false
 seed_stride = 3
+loss_samples = 3
 verify_samples = 2
 verify_plays = false
 "#;
@@ -140,6 +141,52 @@ fn figures_come_from_the_solution_and_not_the_threads() {
             .count();
         apart_seen |= apart > 0;
         assert_eq!(svg.contains("class=\"cell c20\""), apart > 0, "{stem}");
+    }
+    // The loss subsample's starts are marked on each law's loss map with the law's losses
+    // against the optimal opponent, as the CSV has them.
+    let summary: serde_json::Value = serde_json::from_str(&read(&one, "summary.json")).unwrap();
+    let sampled: Vec<usize> = summary["losses"]["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_u64().unwrap() as usize)
+        .collect();
+    assert!(
+        !sampled.is_empty(),
+        "no loss subsample: the marks are not tested"
+    );
+    let label = |v: Option<f64>| {
+        v.map_or("-".to_string(), |v| {
+            let s = format!("{v:+.2}");
+            if s == "-0.00" {
+                "+0.00".into()
+            } else {
+                s
+            }
+        })
+    };
+    for law in ["pseudo", "pure-pursuit"] {
+        let svg = read(&one, &format!("envelope_loss_{law}.svg"));
+        let mut marks: Vec<String> = svg
+            .split("<g class=\"mark\">")
+            .skip(1)
+            .map(|m| {
+                let t = &m[m.find("<text").unwrap()..];
+                t[t.find('>').unwrap() + 1..t.find("</text>").unwrap()].to_string()
+            })
+            .filter(|t| t.contains('/'))
+            .collect();
+        let (p, e) = (
+            col(&format!("pursuer_loss_{law}")),
+            col(&format!("evader_loss_{law}")),
+        );
+        let mut want: Vec<String> = sampled
+            .iter()
+            .map(|&k| format!("{}/{}", label(num(&rows[k], p)), label(num(&rows[k], e))))
+            .collect();
+        marks.sort();
+        want.sort();
+        assert_eq!(marks, want, "{law}: the marked losses");
     }
     assert!(
         apart_seen,

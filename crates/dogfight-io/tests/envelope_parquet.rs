@@ -22,6 +22,7 @@ max_time = 20.0
 laws = ["pseudo", "pure-pursuit"]
 play_optimal = false
 seed_stride = 3
+loss_samples = 3
 verify_samples = 0
 "#;
 

@@ -579,6 +579,39 @@ pub fn loss_field(s: &EnvelopeSolution, l: usize) -> Vec<Option<f64>> {
         .collect()
 }
 
+/// A loss as a mark's label prints it: signed, two decimals, '-' for none.
+pub fn loss_label(v: Option<f64>) -> String {
+    v.map_or("-".to_string(), |v| {
+        let s = format!("{v:+.2}");
+        if s == "-0.00" {
+            "+0.00".to_string()
+        } else {
+            s
+        }
+    })
+}
+
+/// The starts of law `l`'s loss subsample, each marked with its pursuer and evader losses
+/// against the optimal opponent ([`dogfight_core::study::envelope::LawLoss`]).
+fn loss_marks(s: &EnvelopeSolution, l: usize) -> Vec<Mark> {
+    s.cells
+        .iter()
+        .filter_map(|c| {
+            let x = c.losses.get(l).copied().flatten()?;
+            Some(Mark {
+                x: c.x,
+                y: c.y,
+                label: format!(
+                    "{}/{}",
+                    loss_label(x.pursuer_loss),
+                    loss_label(x.evader_loss)
+                ),
+                color: "#000000".to_string(),
+            })
+        })
+        .collect()
+}
+
 fn difference_figure(p: &EnvelopeProblem, s: &EnvelopeSolution) -> EnvelopeFigure {
     let field = difference_field(s);
     let scale = Scale::of(&field);
@@ -660,6 +693,13 @@ fn loss_figure(p: &EnvelopeProblem, s: &EnvelopeSolution, l: usize) -> EnvelopeF
         "Capture time with both sides flying {name} minus the Value (optimal play), s: red where {name} takes longer, blue where sooner."
     )];
     notes.extend(extremes(&field, s));
+    let sampled = loss_marks(s, l);
+    if !sampled.is_empty() {
+        notes.push(format!(
+            "Dots: the {} starts of the loss subsample, labelled P/E: {name}'s loss against the optimal opponent as pursuer (t_P - Value) / as evader (Value - t_E), s; '-' where no capture within max_time.",
+            sampled.len()
+        ));
+    }
     let law_line = Line {
         points: boundary(p, &|k| {
             s.cells[k].laws[l].is_some() && s.cells[k].class != Class::Inside
@@ -669,18 +709,20 @@ fn loss_figure(p: &EnvelopeProblem, s: &EnvelopeSolution, l: usize) -> EnvelopeF
         dashed: true,
         width: 1.5,
     };
+    let mut chart = slice_chart(
+        p,
+        format!("Engagement envelope: {name} vs {name} capture time minus the Value, s"),
+        cells,
+        vec![capture_line(p, s), law_line],
+        notes,
+    );
+    chart.marks.extend(sampled);
     EnvelopeFigure {
         stem: format!("envelope_loss_{name}"),
         caption: format!(
             "Capture time with both sides flying {name} minus the Value, s, at each captured start."
         ),
-        chart: slice_chart(
-            p,
-            format!("Engagement envelope: {name} vs {name} capture time minus the Value, s"),
-            cells,
-            vec![capture_line(p, s), law_line],
-            notes,
-        ),
+        chart,
         field: Some(field),
         scale,
     }

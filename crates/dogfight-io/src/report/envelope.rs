@@ -24,6 +24,8 @@ pub const HALF_SIDE: f64 = 40000.0;
 pub const MAX_TIME: f64 = 30.0;
 /// Captured starts verified (with plays).
 pub const VERIFY_SAMPLES: usize = 6;
+/// Captured starts where each law plays the optimal opponent both ways.
+pub const LOSS_SAMPLES: usize = 6;
 
 /// The envelope of the report, solved and verified.
 #[derive(Debug, Clone)]
@@ -52,6 +54,7 @@ pub fn problem(ch7: &Chapter7) -> Result<EnvelopeProblem, Error> {
     };
     let options = EnvelopeOptions {
         verify_samples: VERIFY_SAMPLES,
+        loss_samples: LOSS_SAMPLES,
         ..EnvelopeOptions::default()
     };
     EnvelopeProblem::new(
@@ -227,6 +230,37 @@ pub fn section(e: &EnvelopeStudy) -> Section {
             )),
         }
     }
+    for (l, name) in s.laws.iter().enumerate() {
+        let of = |f: fn(&dogfight_core::study::envelope::LawLoss) -> Option<f64>| {
+            let v: Vec<Option<f64>> = s
+                .cells
+                .iter()
+                .filter_map(|c| c.losses.get(l).copied().flatten())
+                .map(|x| f(&x))
+                .collect();
+            v
+        };
+        let (pl, el) = (of(|x| x.pursuer_loss), of(|x| x.evader_loss));
+        if pl.is_empty() {
+            continue;
+        }
+        let stat = |v: &[Option<f64>]| match (range(v), mean(v)) {
+            (Some((lo, hi, k)), Some(m)) => format!(
+                "{} to {} s (mean {} s) at the {k} that captured",
+                fixed(lo, 2),
+                fixed(hi, 2),
+                fixed(m, 2)
+            ),
+            _ => "none captured".to_string(),
+        };
+        lines.push(format!(
+            "- **{name} against the optimal opponent** at {} sampled captured starts: as \
+             pursuer it loses t_P - Value = {}; as evader, Value - t_E = {}.",
+            pl.len(),
+            stat(&pl),
+            stat(&el)
+        ));
+    }
     if !lines.is_empty() {
         sec.text(lines.join("\n"));
     }
@@ -291,6 +325,7 @@ max_time = 20.0
 laws = ["pseudo", "pure-pursuit"]
 play_optimal = false
 seed_stride = 3
+loss_samples = 3
 verify_samples = 2
 "#,
             "small.toml",
@@ -352,6 +387,16 @@ verify_samples = 2
         assert_ne!(text(&f), md);
         let mut f = e.clone();
         f.solution.cells[k].laws[0] = f.solution.cells[k].laws[0].map(|t| t + 3.0);
+        assert_ne!(text(&f), md);
+        let mut f = e.clone();
+        let j = f
+            .solution
+            .cells
+            .iter()
+            .position(|c| c.losses.iter().any(Option::is_some))
+            .expect("a sampled cell");
+        let x = f.solution.cells[j].losses[0].as_mut().unwrap();
+        x.pursuer_loss = Some(x.pursuer_loss.unwrap_or(0.0) + 1.0);
         assert_ne!(text(&f), md);
         let mut f = e.clone();
         f.verification.cold_same += 1;
