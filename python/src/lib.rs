@@ -15,6 +15,7 @@ use pyo3::types::PyDict;
 mod api;
 mod batch;
 mod env;
+mod envelope;
 mod value;
 
 create_exception!(
@@ -87,5 +88,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     api::register(m)?;
     batch::register(m)?;
     env::register(m)?;
+    envelope::register(m)?;
     Ok(())
 }

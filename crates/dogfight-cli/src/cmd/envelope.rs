@@ -1,12 +1,15 @@
 //! `dogfight envelope --scenario FILE.toml --out DIR [--threads N] [--shard i/n] [--resume]`:
 //! the standard model's Value over a slice of starts (`dogfight_core::study::envelope`),
-//! written as `DIR/envelope.csv`, `DIR/summary.json` and `DIR/envelope.svg` / `.png`
-//! (`dogfight_io::envelope`). Each cell's plays go to a resumable journal in DIR
+//! written as `DIR/envelope.csv`, `DIR/summary.json` (`dogfight_io::envelope`), with
+//! `--parquet` `DIR/envelope.parquet`, and the figures `DIR/STEM.svg` / `.png`
+//! (`dogfight_io::plot::envelope`: the Value, the vectogram difference, each law's loss). Each cell's plays go to a resumable journal in DIR
 //! (`dogfight_io::envelope::journal`); with `--shard i/n` only the i-th part of them, and the
 //! run that completes the last shard writes the outputs.
 
 use dogfight_core::study::envelope::Class;
-use dogfight_io::envelope::{finish_job, journal, pool, read_job, summary, svg, write_csv};
+use dogfight_io::envelope::{finish_job, journal, pool, read_job, summary, write_csv};
+use dogfight_io::envelope_parquet;
+use dogfight_io::plot::envelope::{figures, stems};
 use dogfight_io::sweep::{fill, Shard, SweepError};
 use serde_json::json;
 use std::io::IsTerminal;
@@ -15,13 +18,8 @@ use std::path::{Path, PathBuf};
 use crate::cmd::write_file;
 use crate::error::{CliError, Result};
 
-/// The files written into `--out`.
-pub const OUTPUTS: [&str; 4] = [
-    "envelope.csv",
-    "summary.json",
-    "envelope.svg",
-    "envelope.png",
-];
+/// The tables written into `--out` (the figures' names follow the laws: [`stems`]).
+pub const OUTPUTS: [&str; 2] = ["envelope.csv", "summary.json"];
 
 #[derive(clap::Args)]
 pub struct EnvelopeArgs {
@@ -29,7 +27,8 @@ pub struct EnvelopeArgs {
     /// game, pursuer, evader, integrator and limits tables.
     #[arg(long)]
     scenario: PathBuf,
-    /// Output directory (created): envelope.csv, summary.json, envelope.svg and .png.
+    /// Output directory (created): envelope.csv, summary.json and the figures (SVG and
+    /// PNG): envelope (the Value), envelope_vectogram_difference, envelope_loss_LAW.
     #[arg(long)]
     out: PathBuf,
     /// Worker threads (default: all cores). The results do not depend on it.
@@ -43,6 +42,10 @@ pub struct EnvelopeArgs {
     /// Continue this envelope's journal in DIR after an interruption.
     #[arg(long)]
     resume: bool,
+    /// Also write envelope.parquet: envelope.csv's columns, typed and compressed (needs the
+    /// `parquet` feature).
+    #[arg(long)]
+    parquet: bool,
 }
 
 fn same_file(a: &Path, b: &Path) -> bool {
@@ -58,13 +61,24 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
     if a.threads == Some(0) {
         return Err(CliError::usage("--threads: must be at least 1"));
     }
+    if a.parquet && !envelope_parquet::AVAILABLE {
+        return Err(CliError::usage(format!(
+            "--parquet: {}",
+            envelope_parquet::UNAVAILABLE
+        )));
+    }
     if a.out.exists() && !a.out.is_dir() {
         return Err(CliError::usage(format!(
             "--out: '{}' exists and is not a directory",
             a.out.display()
         )));
     }
-    for f in OUTPUTS {
+    let mut names: Vec<String> = OUTPUTS.iter().map(|s| s.to_string()).collect();
+    names.push("envelope.parquet".to_string());
+    for stem in stems(&job.problem.options().laws) {
+        names.extend([format!("{stem}.svg"), format!("{stem}.png")]);
+    }
+    for f in &names {
         if same_file(&a.out.join(f), &a.scenario) {
             return Err(CliError::usage(format!(
                 "--out: writing {f} would overwrite the scenario '{}'",
@@ -133,23 +147,31 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
         "verification_seconds": run.verify_seconds,
     });
     write_file("--out", &a.out.join(OUTPUTS[0]), |w| write_csv(w, sol))?;
+    if a.parquet {
+        let path = a.out.join("envelope.parquet");
+        envelope_parquet::write_parquet(&path, sol)
+            .map_err(|e| CliError::Failure(anyhow::anyhow!("--out {}: {e}", path.display())))?;
+    }
     write_file("--out", &a.out.join(OUTPUTS[1]), |w| {
         serde_json::to_writer_pretty(&mut *w, &doc)?;
         use std::io::Write;
         w.write_all(b"\n").map_err(serde_json::Error::io)
     })?;
-    let picture = svg(&job.problem, sol);
-    write_file("--out", &a.out.join(OUTPUTS[2]), |w| {
-        use std::io::Write;
-        w.write_all(picture.as_bytes())
-    })?;
-    match dogfight_io::plot::render_png(&picture) {
-        Ok(png) => write_file("--out", &a.out.join(OUTPUTS[3]), |w| {
+    for fig in figures(&job.problem, sol) {
+        let picture = fig.svg();
+        let path = a.out.join(format!("{}.svg", fig.stem));
+        write_file("--out", &path, |w| {
             use std::io::Write;
-            w.write_all(&png)
-        })?,
-        Err(dogfight_io::plot::PlotError::PngUnsupported) => {}
-        Err(e) => return Err(CliError::Failure(anyhow::anyhow!("envelope.png: {e}"))),
+            w.write_all(picture.as_bytes())
+        })?;
+        match dogfight_io::plot::render_png(&picture) {
+            Ok(png) => write_file("--out", &path.with_extension("png"), |w| {
+                use std::io::Write;
+                w.write_all(&png)
+            })?,
+            Err(dogfight_io::plot::PlotError::PngUnsupported) => {}
+            Err(e) => return Err(CliError::Failure(anyhow::anyhow!("{}.png: {e}", fig.stem))),
+        }
     }
     let pct = |c: Class| 100.0 * sol.share(c);
     println!(
