@@ -6,7 +6,7 @@
 //! `envelope.csv` (x fastest), the summary as the text of `summary.json`.
 
 use dogfight_core::study::envelope::{Cell, EnvelopeSolution};
-use dogfight_io::envelope::{job_from_toml, read_job, solve_job, summary, EnvelopeJob};
+use dogfight_io::envelope::{job_from_toml, read_job, solve_job, EnvelopeJob};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -208,18 +208,8 @@ fn envelope<'py>(
         return Err(err("threads: must be at least 1"));
     }
     let run = py.detach(|| solve_job(&job, threads)).map_err(err)?;
-    let (sol, ver) = (&run.solution, &run.verification);
-    let mut doc = summary(&job, sol, ver);
-    doc["timings"] = serde_json::json!({
-        "threads": run.threads,
-        "value_seconds": sol.timings.value,
-        "plays_seconds": sol.timings.plays,
-        "warm_found_thread_seconds": sol.timings.warm_found,
-        "warm_failed_thread_seconds": sol.timings.warm_failed,
-        "cold_found_thread_seconds": sol.timings.cold_found,
-        "cold_failed_thread_seconds": sol.timings.cold_failed,
-        "verification_seconds": run.verify_seconds,
-    });
+    let sol = &run.solution;
+    let doc = dogfight_io::envelope::summary_with_timings(&job, &run);
     let text = serde_json::to_string(&doc).map_err(err)?;
     result(py, &job, sol, text)
 }

@@ -385,6 +385,45 @@ pub fn write_csv<W: Write>(w: W, s: &EnvelopeSolution) -> Result<(), csv::Error>
     Ok(())
 }
 
+/// `summary.json` of a finished run: [`summary`] with the run's timings (threads, the
+/// Value field's and the plays' seconds, thread-seconds of warm and cold attempts found and
+/// failed, verification), as the command line and the Python package write it.
+pub fn summary_with_timings(job: &EnvelopeJob, run: &Solved) -> Value {
+    let (sol, ver) = (&run.solution, &run.verification);
+    let mut doc = summary(job, sol, ver);
+    doc["timings"] = serde_json::json!({
+        "threads": run.threads,
+        "value_seconds": sol.timings.value,
+        "plays_seconds": sol.timings.plays,
+        "warm_found_thread_seconds": sol.timings.warm_found,
+        "warm_failed_thread_seconds": sol.timings.warm_failed,
+        "cold_found_thread_seconds": sol.timings.cold_found,
+        "cold_failed_thread_seconds": sol.timings.cold_failed,
+        "verification_seconds": run.verify_seconds,
+    });
+    doc
+}
+
+/// The line `dogfight envelope` prints: the share of each class and the verification.
+pub fn console_line(s: &EnvelopeSolution, v: &Verification) -> String {
+    use dogfight_core::study::envelope::Class;
+    let pct = |c: Class| 100.0 * s.share(c);
+    format!(
+        "envelope: {} starts: captured {:.1} %, late {:.1} %, inside {:.1} %, not captured {:.1} %, \
+         undetermined {:.1} %; verified {}/{} landings, {}/{} cold solves",
+        s.cells.len(),
+        pct(Class::Captured),
+        pct(Class::Late),
+        pct(Class::Inside),
+        pct(Class::NotCaptured),
+        pct(Class::Undetermined),
+        v.landed_within_tol,
+        v.checks.len(),
+        v.cold_same,
+        v.checks.len(),
+    )
+}
+
 /// `summary.json`: the problem, class shares and counts, methods, work, the verification;
 /// timings apart under `timings` (the only part that depends on the machine).
 pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Value {

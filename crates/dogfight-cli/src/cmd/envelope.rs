@@ -6,12 +6,12 @@
 //! (`dogfight_io::envelope::journal`); with `--shard i/n` only the i-th part of them, and the
 //! run that completes the last shard writes the outputs.
 
-use dogfight_core::study::envelope::Class;
-use dogfight_io::envelope::{finish_job, journal, pool, read_job, summary, write_csv};
+use dogfight_io::envelope::{
+    console_line, finish_job, journal, pool, read_job, summary_with_timings, write_csv,
+};
 use dogfight_io::envelope_parquet;
 use dogfight_io::plot::envelope::{figures, stems};
 use dogfight_io::sweep::{fill, Shard, SweepError};
-use serde_json::json;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
@@ -135,17 +135,7 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
     };
     let run = finish_job(&job, &field, plays, plays_seconds, &pool);
     let (sol, ver) = (&run.solution, &run.verification);
-    let mut doc = summary(&job, sol, ver);
-    doc["timings"] = json!({
-        "threads": run.threads,
-        "value_seconds": sol.timings.value,
-        "plays_seconds": sol.timings.plays,
-        "warm_found_thread_seconds": sol.timings.warm_found,
-        "warm_failed_thread_seconds": sol.timings.warm_failed,
-        "cold_found_thread_seconds": sol.timings.cold_found,
-        "cold_failed_thread_seconds": sol.timings.cold_failed,
-        "verification_seconds": run.verify_seconds,
-    });
+    let doc = summary_with_timings(&job, &run);
     write_file("--out", &a.out.join(OUTPUTS[0]), |w| write_csv(w, sol))?;
     if a.parquet {
         let path = a.out.join("envelope.parquet");
@@ -173,20 +163,6 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
             Err(e) => return Err(CliError::Failure(anyhow::anyhow!("{}.png: {e}", fig.stem))),
         }
     }
-    let pct = |c: Class| 100.0 * sol.share(c);
-    println!(
-        "envelope: {} starts: captured {:.1} %, late {:.1} %, inside {:.1} %, not captured {:.1} %, undetermined {:.1} %; verified {}/{} landings, {}/{} cold solves; wrote {}",
-        sol.cells.len(),
-        pct(Class::Captured),
-        pct(Class::Late),
-        pct(Class::Inside),
-        pct(Class::NotCaptured),
-        pct(Class::Undetermined),
-        ver.landed_within_tol,
-        ver.checks.len(),
-        ver.cold_same,
-        ver.checks.len(),
-        a.out.display()
-    );
+    println!("{}; wrote {}", console_line(sol, ver), a.out.display());
     Ok(())
 }
