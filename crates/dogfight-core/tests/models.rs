@@ -457,20 +457,15 @@ fn held_dynamics_equal_the_dynamics_bit_for_bit() {
         |r, who| lift(r, p.aircraft(who).cl_max),
     );
     let v = Vectogram::new([250.0, 180.0]);
-    check(
-        &v,
-        &mut rng,
-        |r| standard_state(r),
-        |r, _| {
-            let d = [
-                r.uniform(-1.0, 1.0),
-                r.uniform(-1.0, 1.0),
-                r.uniform(-1.0, 1.0),
-            ];
-            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            Direction(d.map(|c| c / n))
-        },
-    );
+    check(&v, &mut rng, standard_state, |r, _| {
+        let d = [
+            r.uniform(-1.0, 1.0),
+            r.uniform(-1.0, 1.0),
+            r.uniform(-1.0, 1.0),
+        ];
+        let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        Direction(d.map(|c| c / n))
+    });
 }
 
 /// Every model's state starts with the position: `relative_position` (no kinematics) is the
