@@ -29,6 +29,7 @@ use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
 use crate::pair::Pair as Named;
 use crate::quartic::time_to_go;
 use crate::solve::limits::{capture_margin, domain_margins, Limits};
+use crate::solve::stepper::{range, Approach};
 use crate::solve::Solved;
 use crate::strategy::{Diagnostics, Observation, Strategy};
 use crate::Player;
@@ -304,11 +305,6 @@ fn relative<M: Model<N>, const N: usize>(m: &M, y: &Pair<N>) -> ([f64; 3], [f64;
     crate::model::relative(m, &y[0], &y[1])
 }
 
-fn range<M: Model<N>, const N: usize>(_m: &M, y: &Pair<N>) -> f64 {
-    let r = crate::model::relative_position(&y[0], &y[1]);
-    dot(&r, &r).sqrt()
-}
-
 fn observe<'a, M: Model<N>, const N: usize>(
     m: &'a M,
     t: f64,
@@ -437,7 +433,7 @@ fn fly<M: Model<N>, const N: usize>(
     let big_r = problem.capture_radius;
     let r2 = big_r * big_r;
     let mut y = problem.initial;
-    let r0 = range(m, &y);
+    let r0 = range(&y);
     let mut sol = EngageSolution {
         outcome: Outcome::Timeout,
         capture_time: None,
@@ -517,7 +513,7 @@ fn fly<M: Model<N>, const N: usize>(
                     state: y,
                     controls,
                     diagnostics,
-                    range: range(m, &y),
+                    range: range(&y),
                 },
                 keep,
             );
@@ -535,7 +531,7 @@ fn fly<M: Model<N>, const N: usize>(
                 state: y,
                 controls,
                 diagnostics,
-                range: range(m, &y),
+                range: range(&y),
             },
             keep,
         );
@@ -544,34 +540,8 @@ fn fly<M: Model<N>, const N: usize>(
             .iter_mut()
             .map(|w| w as &mut dyn EventFn<Pair<N>>)
             .collect();
-        let (mut min_r, mut min_t) = (sol.min_range, sol.min_range_time);
-        let mut last_h = None;
-        // r . v at the end of the last step, the start of the next (computed once per point).
-        let mut last_rv: Option<(f64, f64)> = None;
-        let mut on_step = |s: &mut StepView<'_, Pair<N>, Flyer<'_, '_, M, N>>| {
-            let rv = |_t: f64, y: &Pair<N>| {
-                let (r, v) = relative(m, y);
-                dot(&r, &v)
-            };
-            let ga = match last_rv {
-                Some((t, g)) if t == s.t_prev() => g,
-                _ => rv(s.t_prev(), s.y_prev()),
-            };
-            let gb = rv(s.t(), s.y());
-            last_rv = Some((s.t(), gb));
-            if ga < 0.0 && gb >= 0.0 {
-                let (tr, yr) = s.locate_root(rv, s.t_prev(), ga, s.t(), gb);
-                let rr = range(m, &yr);
-                if rr < min_r {
-                    (min_r, min_t) = (rr, tr);
-                }
-            }
-            let rb = range(m, s.y());
-            if rb < min_r {
-                (min_r, min_t) = (rb, s.t());
-            }
-            last_h = Some((s.t() - s.t_prev()).abs());
-        };
+        let mut approach = Approach::new(m, sol.min_range, sol.min_range_time);
+        let mut on_step = |s: &mut StepView<'_, Pair<N>, Flyer<'_, '_, M, N>>| approach.on_step(s);
         let result = ode::integrate(
             &mut flyer,
             t,
@@ -582,8 +552,8 @@ fn fly<M: Model<N>, const N: usize>(
             &mut on_step,
         );
         drop(events);
-        (sol.min_range, sol.min_range_time) = (min_r, min_t);
-        if let Some(h) = last_h {
+        (sol.min_range, sol.min_range_time) = (approach.min_range, approach.min_time);
+        if let Some(h) = approach.last_h {
             ode_opts.h_init = Some(h);
         }
         match result {

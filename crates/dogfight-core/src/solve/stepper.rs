@@ -147,7 +147,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
     pub fn new(problem: EngageProblem<M, N>) -> Self {
         let y = *problem.initial();
         let opts = *problem.options();
-        let r0 = range(problem.model(), &y);
+        let r0 = range(&y);
         let inside = r0 <= problem.capture_radius();
         Stepper {
             ode: opts.ode,
@@ -186,7 +186,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
 
     /// |r_E - r_P| now, ft.
     pub fn range(&self) -> f64 {
-        range(self.problem.model(), &self.y)
+        range(&self.y)
     }
 
     /// Least range so far and when (located between updates by the zero of dr/dt).
@@ -255,34 +255,8 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             let [a, b, c, d, e, f, g] = &mut watches;
             [a, b, c, d, e, f, g]
         };
-        let (mut min_r, mut min_t) = (self.min_range, self.min_range_time);
-        let mut last_h = None;
-        // r . v at the end of the last step, the start of the next (computed once per point).
-        let mut last_rv: Option<(f64, f64)> = None;
-        let mut on_step = |s: &mut StepView<'_, Pair<N>, Held<'_, M, N>>| {
-            let rv = |_t: f64, y: &Pair<N>| {
-                let (r, v) = crate::model::relative(model, &y[0], &y[1]);
-                dot(&r, &v)
-            };
-            let ga = match last_rv {
-                Some((t, g)) if t == s.t_prev() => g,
-                _ => rv(s.t_prev(), s.y_prev()),
-            };
-            let gb = rv(s.t(), s.y());
-            last_rv = Some((s.t(), gb));
-            if ga < 0.0 && gb >= 0.0 {
-                let (tr, yr) = s.locate_root(rv, s.t_prev(), ga, s.t(), gb);
-                let rr = range(model, &yr);
-                if rr < min_r {
-                    (min_r, min_t) = (rr, tr);
-                }
-            }
-            let rb = range(model, s.y());
-            if rb < min_r {
-                (min_r, min_t) = (rb, s.t());
-            }
-            last_h = Some((s.t() - s.t_prev()).abs());
-        };
+        let mut approach = Approach::new(model, self.min_range, self.min_range_time);
+        let mut on_step = |s: &mut StepView<'_, Pair<N>, Held<'_, M, N>>| approach.on_step(s);
         let mut sys = Held {
             model,
             controls: controls.map(|u| model.hold(&u)),
@@ -296,8 +270,8 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             &mut events,
             &mut on_step,
         );
-        (self.min_range, self.min_range_time) = (min_r, min_t);
-        if let Some(h) = last_h {
+        (self.min_range, self.min_range_time) = (approach.min_range, approach.min_time);
+        if let Some(h) = approach.last_h {
             self.ode.h_init = Some(h);
         }
         match result {
@@ -332,7 +306,67 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
     }
 }
 
-fn range<M: Model<N>, const N: usize>(_m: &M, y: &Pair<N>) -> f64 {
+/// The range |r_E - r_P| of a pair (positions first in every model's state).
+pub(crate) fn range<const N: usize>(y: &Pair<N>) -> f64 {
     let r = crate::model::relative_position(&y[0], &y[1]);
     dot(&r, &r).sqrt()
+}
+
+/// The closest approach over the accepted steps of the integration of an interval: the least
+/// range at the steps' ends and, where r . v turns from negative to non-negative inside a
+/// step, at its located zero; and the last step's length, for the next interval's first step.
+pub(crate) struct Approach<'a, M> {
+    model: &'a M,
+    /// The least range so far, ft.
+    pub(crate) min_range: f64,
+    /// When it was reached, s.
+    pub(crate) min_time: f64,
+    /// The length of the last accepted step, s.
+    pub(crate) last_h: Option<f64>,
+    /// r . v at the end of the last step, the start of the next (computed once per point).
+    last_rv: Option<(f64, f64)>,
+}
+
+impl<'a, M> Approach<'a, M> {
+    /// Tracking from the least range `min_range` reached at `min_time`.
+    pub(crate) fn new(model: &'a M, min_range: f64, min_time: f64) -> Self {
+        Approach {
+            model,
+            min_range,
+            min_time,
+            last_h: None,
+            last_rv: None,
+        }
+    }
+
+    /// One accepted step.
+    pub(crate) fn on_step<const N: usize, F>(&mut self, s: &mut StepView<'_, Pair<N>, F>)
+    where
+        M: Model<N>,
+        F: OdeSystem<Pair<N>>,
+    {
+        let model = self.model;
+        let rv = |_t: f64, y: &Pair<N>| {
+            let (r, v) = crate::model::relative(model, &y[0], &y[1]);
+            dot(&r, &v)
+        };
+        let ga = match self.last_rv {
+            Some((t, g)) if t == s.t_prev() => g,
+            _ => rv(s.t_prev(), s.y_prev()),
+        };
+        let gb = rv(s.t(), s.y());
+        self.last_rv = Some((s.t(), gb));
+        if ga < 0.0 && gb >= 0.0 {
+            let (tr, yr) = s.locate_root(rv, s.t_prev(), ga, s.t(), gb);
+            let rr = range(&yr);
+            if rr < self.min_range {
+                (self.min_range, self.min_time) = (rr, tr);
+            }
+        }
+        let rb = range(s.y());
+        if rb < self.min_range {
+            (self.min_range, self.min_time) = (rb, s.t());
+        }
+        self.last_h = Some((s.t() - s.t_prev()).abs());
+    }
 }
