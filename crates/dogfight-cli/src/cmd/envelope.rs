@@ -48,13 +48,6 @@ pub struct EnvelopeArgs {
     parquet: bool,
 }
 
-fn same_file(a: &Path, b: &Path) -> bool {
-    match (a.canonicalize(), b.canonicalize()) {
-        (Ok(a), Ok(b)) => a == b,
-        _ => false,
-    }
-}
-
 /// Runs `dogfight envelope`.
 pub fn run(a: &EnvelopeArgs) -> Result<()> {
     let job = read_job(&a.scenario).map_err(CliError::usage)?;
@@ -67,31 +60,21 @@ pub fn run(a: &EnvelopeArgs) -> Result<()> {
             envelope_parquet::UNAVAILABLE
         )));
     }
-    if a.out.exists() && !a.out.is_dir() {
-        return Err(CliError::usage(format!(
-            "--out: '{}' exists and is not a directory",
-            a.out.display()
-        )));
-    }
+    let shard = match &a.shard {
+        Some(s) => Shard::parse(s).map_err(CliError::usage)?,
+        None => Shard::default(),
+    };
+    // The directory (created) and every file written into it, checked before any work: none
+    // is the scenario, each can be written.
+    dogfight_io::files::prepare_dir("--out", &a.out)?;
     let mut names: Vec<String> = OUTPUTS.iter().map(|s| s.to_string()).collect();
     names.push("envelope.parquet".to_string());
     for stem in stems(&job.problem.options().laws) {
         names.extend([format!("{stem}.svg"), format!("{stem}.png")]);
     }
-    for f in &names {
-        if same_file(&a.out.join(f), &a.scenario) {
-            return Err(CliError::usage(format!(
-                "--out: writing {f} would overwrite the scenario '{}'",
-                a.scenario.display()
-            )));
-        }
-    }
-    let shard = match &a.shard {
-        Some(s) => Shard::parse(s).map_err(CliError::usage)?,
-        None => Shard::default(),
-    };
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| CliError::Failure(anyhow::anyhow!("--out {}: {e}", a.out.display())))?;
+    let paths: Vec<PathBuf> = names.iter().map(|f| a.out.join(f)).collect();
+    let outputs: Vec<(&str, &Path)> = paths.iter().map(|p| ("--out", p.as_path())).collect();
+    dogfight_io::files::check(&[("--scenario", a.scenario.as_path())], &outputs)?;
     // Finished work in the way is bad input (exit 2); a disk that fails is a failure.
     let failure = |e: SweepError| match e {
         SweepError::Io { ref source, .. } if source.kind() != std::io::ErrorKind::AlreadyExists => {
