@@ -339,7 +339,8 @@ fn the_plays_of_each_cell_assemble_to_the_same_envelope_in_any_order() {
         .map(|&k| (k, p.cell_plays(&field, k)))
         .collect();
     plays.sort_by_key(|(k, _)| *k);
-    let parts = envelope::assemble(&p, &field, plays.into_iter().map(|(_, c)| c).collect());
+    let mut parts = envelope::assemble(&p, &field, plays.into_iter().map(|(_, c)| c).collect());
+    envelope::play_losses(&p, &mut parts);
     assert_eq!(parts.cells, whole.cells);
     assert_eq!(parts.work, whole.work);
 }

@@ -31,7 +31,7 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
 
-use dogfight_core::study::envelope::{assemble, verify, CellPlays, ValueField};
+use dogfight_core::study::envelope::{assemble, play_losses, verify, CellPlays, ValueField};
 use dogfight_core::study::envelope::{
     Axis, Cell, Class, EnvelopeOptions, EnvelopeProblem, EnvelopeSolution, EvaderStart, LawLoss,
     PursuerStart, Verification, LANDING_TOL, PLAY_TOL,
@@ -262,7 +262,7 @@ pub fn solve_job(job: &EnvelopeJob, threads: Option<usize>) -> Result<Solved, Po
 }
 
 /// The envelope from the Value field and every cell's plays (one run's or the shards'
-/// journals'), verified on `pool`.
+/// journals'), with its losses played and verified on `pool`.
 pub fn finish_job(
     job: &EnvelopeJob,
     field: &ValueField,
@@ -272,6 +272,7 @@ pub fn finish_job(
 ) -> Solved {
     let mut solution = assemble(&job.problem, field, plays);
     solution.timings.plays = plays_seconds;
+    pool.install(|| play_losses(&job.problem, &mut solution));
     verify_job(job, solution, pool)
 }
 
@@ -395,6 +396,7 @@ pub fn summary_with_timings(job: &EnvelopeJob, run: &Solved) -> Value {
         "threads": run.threads,
         "value_seconds": sol.timings.value,
         "plays_seconds": sol.timings.plays,
+        "losses_seconds": sol.timings.losses,
         "warm_found_thread_seconds": sol.timings.warm_found,
         "warm_failed_thread_seconds": sol.timings.warm_failed,
         "cold_found_thread_seconds": sol.timings.cold_found,
@@ -509,7 +511,7 @@ pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Val
             "samples": sampled.len(),
             "requested": o.loss_samples,
             "seed": o.seed,
-            "drawn": "of the cells the Value field captures, without replacement from stream 0 of the seed (the verification's draw)",
+            "drawn": "of the captured starts, without replacement from stream 0 of the seed (the verification's draw, so the verified starts come first)",
             "cells": sampled,
             "pursuer_loss": "t_P - Value: the law pursuing the optimal evader (captured counts the plays that captured within max_time)",
             "evader_loss": "Value - t_E: the optimal pursuer against the law evading",

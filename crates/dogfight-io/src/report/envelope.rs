@@ -6,8 +6,8 @@
 
 use dogfight_core::study::chapter7::Chapter7;
 use dogfight_core::study::envelope::{
-    verify, Axis, CellMethod, Class, EnvelopeOptions, EnvelopeProblem, EnvelopeSolution,
-    EvaderStart, PursuerStart, Verification, LANDING_TOL, PLAY_TOL,
+    verify, Axis, Class, EnvelopeOptions, EnvelopeProblem, EnvelopeSolution, EvaderStart,
+    PursuerStart, Verification, LANDING_TOL, PLAY_TOL,
 };
 use dogfight_core::Error;
 
@@ -263,16 +263,9 @@ pub fn section(e: &EnvelopeStudy) -> Section {
     }
     if !s.cells.iter().any(|c| c.losses.iter().any(Option::is_some)) {
         lines.push(format!(
-            "- **Losses against the optimal opponent**: none sampled ({} requested). The \
-             subsample is drawn from the starts the Value field captures before the plays; here \
-             {} of the {} captured starts were found by cold solves after play.",
+            "- **Losses against the optimal opponent**: none sampled ({} requested, {} \
+             captured starts).",
             p.options().loss_samples,
-            s.cells
-                .iter()
-                .filter(|c| c.class == Class::Captured
-                    && c.extremal
-                        .is_some_and(|e| e.method == CellMethod::ColdAfterPlay))
-                .count(),
             s.count(Class::Captured)
         ));
     }

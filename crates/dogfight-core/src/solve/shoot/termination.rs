@@ -107,6 +107,14 @@ impl Budget {
             max_evaluations: 2 * self.max_evaluations,
         }
     }
+
+    /// The smaller of each bound.
+    pub fn min(self, other: Budget) -> Budget {
+        Budget {
+            max_iterations: self.max_iterations.min(other.max_iterations),
+            max_evaluations: self.max_evaluations.min(other.max_evaluations),
+        }
+    }
 }
 
 /// The work done against a [`Budget`], and the optional deadline: what the algorithms count

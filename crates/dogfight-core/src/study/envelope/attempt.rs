@@ -1,20 +1,35 @@
 //! The attempts at one cell: the cold solve by `solve`'s rule, the warm attempt from a
 //! neighbour (Newton, then continuation in the target), the plays and the vectogram Value.
 
-use super::{evidence_shoot, CellExtremal, CellMethod, EnvelopeProblem, Evidence};
+use super::{evidence_shoot, opponent_shoot, CellExtremal, CellMethod, EnvelopeProblem, Evidence};
+#[cfg(doc)]
+use super::{BOUNDARY_BRANCH_BUDGET, BOUNDARY_BUDGET};
 use super::{WARM_BUDGET, WARM_ITERATIONS};
 use crate::geom::wrap_angle;
 use crate::model::{Model, Standard};
 use crate::quartic::time_to_go;
 use crate::registry;
 use crate::solve::engage::{self, EngageOptions, EngageProblem};
-use crate::solve::optimal::Optimal;
+use crate::solve::optimal::{ColdRetry, Optimal};
 use crate::solve::shoot::continuation::{self, NaturalOptions};
 use crate::solve::shoot::newton;
 use crate::solve::shoot::search::TargetLine;
 use crate::solve::shoot::termination::Meter;
-use crate::solve::shoot::{saddle_index, ShootOptions, Target, NX};
+use crate::solve::shoot::{saddle_index, Target, NX};
 use crate::Player;
+
+/// How the `optimal` law of a play is set up.
+#[derive(Debug, Clone, Copy)]
+pub(super) enum OptimalPlay<'a> {
+    /// As the registry makes it ([`Optimal::new`]).
+    Registry,
+    /// For the evidence of play: re-solving with [`evidence_shoot`].
+    Evidence,
+    /// As the opponent of the losses and the verification's plays: the envelope's
+    /// tolerances ([`opponent_shoot`]), the bounded retries of [`ColdRetry::default`] with
+    /// [`evidence_shoot`], and the first update started from the cell's extremal.
+    Opponent(Option<&'a CellExtremal>),
+}
 
 /// What a warm or cold attempt at one cell gave.
 #[derive(Debug, Clone)]
@@ -34,9 +49,15 @@ impl EnvelopeProblem {
     }
 
     /// The cold solve at cell `k`, by the rule of [`Shooter::solve`], and the evaluations
-    /// it spent.
+    /// it spent: with the envelope's options, or for `method` [`CellMethod::Cold`] (the
+    /// cells next to the front where continuation failed) within [`BOUNDARY_BUDGET`] and
+    /// [`BOUNDARY_BRANCH_BUDGET`].
     pub(super) fn cold_at(&self, k: usize, method: CellMethod) -> (Attempt, usize) {
-        match self.cold.search(&self.states(k), false) {
+        let sh = match method {
+            CellMethod::Cold => &self.boundary,
+            _ => &self.cold,
+        };
+        match sh.search(&self.states(k), false) {
             Ok(found) => {
                 let spent = found.search.evaluations;
                 match saddle_index(&found.extremals) {
@@ -161,14 +182,9 @@ impl EnvelopeProblem {
         v
     }
 
-    /// Plays `[pursuer, evader]` laws from cell `k` until capture or max_time; with `cheap`,
-    /// `optimal` re-solves with [`evidence_shoot`].
-    pub(super) fn play(
-        &self,
-        k: usize,
-        laws: [&str; 2],
-        optimal: Option<ShootOptions>,
-    ) -> Option<f64> {
+    /// Plays `[pursuer, evader]` laws from cell `k` until capture or max_time, with the
+    /// `optimal` law set up as `optimal` says.
+    pub(super) fn play(&self, k: usize, laws: [&str; 2], optimal: OptimalPlay) -> Option<f64> {
         let opts = EngageOptions {
             max_time: self.max_time,
             ..self.options.play
@@ -182,7 +198,21 @@ impl EnvelopeProblem {
         .ok()?;
         let law = |name: &str, field: &str| -> Option<registry::Law<Standard, 6>> {
             match (name, optimal) {
-                ("optimal", Some(o)) => Some(Box::new(Optimal::with_options(o))),
+                ("optimal", OptimalPlay::Evidence) => Some(Box::new(Optimal::with_options(
+                    evidence_shoot(&self.options.shoot),
+                ))),
+                ("optimal", OptimalPlay::Opponent(seed)) => {
+                    let o = Optimal::with_options(opponent_shoot(&self.options.shoot)).with_retry(
+                        ColdRetry {
+                            options: Some(evidence_shoot(&self.options.shoot)),
+                            ..ColdRetry::default()
+                        },
+                    );
+                    Some(Box::new(match seed {
+                        Some(e) => o.with_guess(e.unknowns()),
+                        None => o,
+                    }))
+                }
                 _ => registry::standard_law(name, field).ok(),
             }
         };
@@ -225,7 +255,7 @@ impl EnvelopeProblem {
                     (true, Some(l)) => diagonal[l],
                     _ => {
                         plays += 1;
-                        self.play(k, [p, e], Some(evidence_shoot(&self.options.shoot)))
+                        self.play(k, [p, e], OptimalPlay::Evidence)
                     }
                 };
                 match t {

@@ -197,9 +197,11 @@ pub struct Timings {
     pub evidence: f64,
     /// The comparison laws' plays and the vectogram Value.
     pub comparison: f64,
-    /// The per-cell plays (comparison laws, evidence, cold solves after play, losses)
-    /// together: when they run as one parallel map only this total is measured.
+    /// The per-cell plays (comparison laws, evidence, cold solves after play) together:
+    /// when they run as one parallel map only this total is measured.
     pub plays: f64,
+    /// The losses' plays ([`super::play_losses`]).
+    pub losses: f64,
     /// Summed over threads: time in successful warm attempts.
     pub warm_found: f64,
     /// Summed over threads: time in failed warm attempts.

@@ -6,7 +6,7 @@
 use std::time::Instant;
 
 use super::attempt::Attempt;
-use super::verify::{draw, same_unknowns};
+use super::verify::same_unknowns;
 use super::{CellExtremal, CellMethod, EnvelopeProblem, Timings, Work};
 use crate::study::map;
 
@@ -24,10 +24,6 @@ pub struct ValueField {
     pub inside: Vec<bool>,
     /// Per cell, the vectogram model's closed-form Value (Eq. 6-95), s.
     pub vectogram: Vec<Option<f64>>,
-    /// The cells whose losses are played
-    /// ([`EnvelopeOptions::loss_samples`](super::EnvelopeOptions::loss_samples) of the
-    /// captured ones, seeded), in cell order.
-    pub loss_cells: Vec<usize>,
     /// The work done.
     pub work: Work,
     /// Its timings (`value` and the warm and cold sums).
@@ -276,11 +272,6 @@ impl EnvelopeProblem {
             }
             method = CellMethod::Cold;
         }
-        // The losses' subsample: of the captured cells, as the verification draws.
-        let captured: Vec<usize> = (0..n)
-            .filter(|&k| sol[k].is_some_and(|e| e.value <= p.max_time))
-            .collect();
-        let loss_cells = draw(captured, p.options.loss_samples, p.options.seed);
         timings.value = clock.elapsed().as_secs_f64();
         ValueField {
             extremals: sol,
@@ -288,7 +279,6 @@ impl EnvelopeProblem {
             cold_tried,
             inside,
             vectogram,
-            loss_cells,
             work,
             timings,
         }

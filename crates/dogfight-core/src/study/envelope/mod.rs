@@ -43,15 +43,20 @@
 //!    captures within `max_time` against every evader law (the evader's best law among
 //!    them). Where some law captures and no cold solve was made yet, the cold solve is made
 //!    (method `cold_after_play`; it does not spread: the plays of a cell depend only on the
-//!    field and the cell, so they can be sharded and journaled). At the seeded loss
-//!    subsample ([`EnvelopeOptions::loss_samples`]), each law against the optimal opponent
-//!    both ways ([`LawLoss`]).
+//!    field and the cell, so they can be sharded and journaled).
+//! 5. **Losses** ([`play_losses`]), once the classes are known: at a seeded subsample of the
+//!    captured starts ([`EnvelopeOptions::loss_samples`], drawn as the verification draws),
+//!    each law against the optimal opponent both ways ([`LawLoss`]), the optimal side
+//!    started from the cell's extremal, with bounded cold retries
+//!    ([`crate::solve::optimal::ColdRetry`]): a law that does not capture takes the optimal
+//!    evader where no extremal is found, and a failed cold solve at every retry would cost
+//!    seconds per play.
 //!
 //! Each wave, each batch of cold solves and each batch of plays is a list of independent
 //! items mapped in input order (on rayon with the `parallel` feature), and
 //! what enters a wave depends only on the results of earlier ones: the map is the same
 //! whatever the number of threads. [`solve`] is [`EnvelopeProblem::value_field`], the plays
-//! of every cell, and [`assemble`].
+//! of every cell, [`assemble`] and [`play_losses`].
 //!
 //! # Classes
 //!
@@ -82,6 +87,7 @@
 mod attempt;
 mod cell;
 mod field;
+mod losses;
 mod plays;
 mod problem;
 mod solve;
@@ -91,6 +97,7 @@ pub use cell::{
     Cell, CellExtremal, CellMethod, Class, EnvelopeSolution, Evidence, LawLoss, Timings, Work,
 };
 pub use field::ValueField;
+pub use losses::{loss_cells, play_losses};
 pub use plays::{CellPlays, ColdAfterPlay};
 pub use problem::{Axis, EnvelopeOptions, EnvelopeProblem, EvaderStart, PursuerStart};
 pub use solve::{assemble, solve};
@@ -126,6 +133,19 @@ pub const COLD_BRANCH_BUDGET: Budget = Budget {
     max_iterations: 300,
     max_evaluations: 4000,
 };
+/// The bound on the main stages of a cold solve at a cell next to the front where
+/// continuation failed (a third of [`ShootOptions::default`]'s): nearly all of them fail,
+/// each to its budget, and on the example slices none found an extremal with the full
+/// budget either (BENCHMARKS.md).
+pub const BOUNDARY_BUDGET: Budget = Budget {
+    max_iterations: 40,
+    max_evaluations: 2000,
+};
+/// The homotopy allowance of those cold solves.
+pub const BOUNDARY_BRANCH_BUDGET: Budget = Budget {
+    max_iterations: 100,
+    max_evaluations: 1500,
+};
 /// The solver options of `optimal` in the evidence of play (`base` with the budgets below), where no extremal was found
 /// from the start: its cold solves (at the start and every 0.5 s after a failed update,
 /// [`Optimal::COLD_RETRY`]) bounded to 40 iterations without the homotopy, so that a play
@@ -140,6 +160,18 @@ pub fn evidence_shoot(base: &ShootOptions) -> ShootOptions {
             max_iterations: 1,
             max_evaluations: 1,
         },
+        deadline: None,
+        verify: false,
+        folds: false,
+        ..*base
+    }
+}
+/// The solver options of `optimal` as the opponent in the losses and the verification's
+/// plays: `base`'s tolerances and budgets without the verification, the fold count and a
+/// wall-clock deadline (a guidance update needs neither; results must not depend on the
+/// clock).
+pub fn opponent_shoot(base: &ShootOptions) -> ShootOptions {
+    ShootOptions {
         deadline: None,
         verify: false,
         folds: false,

@@ -1,13 +1,12 @@
 //! The plays at one cell, given the Value field: each comparison law on both sides, the
-//! evidence of play where no extremal was found (and the cold solve it calls for), and the
-//! losses of each law against the optimal opponent at the cells of the loss subsample.
+//! evidence of play where no extremal was found (and the cold solve it calls for).
 //! Every cell's plays depend only on the field and the cell, so cells can be computed in
 //! any order, split into shards and journaled ([`CellPlays`] round-trips through serde).
 
 use serde::{Deserialize, Serialize};
 
-use super::attempt::Attempt;
-use super::{CellExtremal, CellMethod, EnvelopeProblem, Evidence, LawLoss, ValueField};
+use super::attempt::{Attempt, OptimalPlay};
+use super::{CellExtremal, CellMethod, EnvelopeProblem, Evidence, ValueField};
 
 /// The cold solve made after play at a cell without an extremal where a law captures.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -29,12 +28,8 @@ pub struct CellPlays {
     pub evidence: Option<Evidence>,
     /// The cold solve after play, where made.
     pub cold: Option<ColdAfterPlay>,
-    /// Each comparison law's losses, at the cells of the loss subsample (else empty).
-    pub losses: Vec<Option<LawLoss>>,
     /// Plays of the evidence.
     pub plays: usize,
-    /// Plays of the losses.
-    pub loss_plays: usize,
 }
 
 impl EnvelopeProblem {
@@ -48,7 +43,8 @@ impl EnvelopeProblem {
         set
     }
 
-    /// The plays at cell `k` given the Value field `field` (module docs).
+    /// The plays at cell `k` given the Value field `field` (module docs; the losses are
+    /// played after the classes are known, [`super::play_losses`]).
     pub fn cell_plays(&self, field: &ValueField, k: usize) -> CellPlays {
         let laws = &self.options.laws;
         if field.inside[k] {
@@ -56,12 +52,13 @@ impl EnvelopeProblem {
                 laws: vec![Some(0.0); laws.len()],
                 evidence: None,
                 cold: None,
-                losses: Vec::new(),
                 plays: 0,
-                loss_plays: 0,
             };
         }
-        let diagonal: Vec<Option<f64>> = laws.iter().map(|l| self.play(k, [l, l], None)).collect();
+        let diagonal: Vec<Option<f64>> = laws
+            .iter()
+            .map(|l| self.play(k, [l, l], OptimalPlay::Registry))
+            .collect();
         let (mut evidence, mut cold, mut plays) = (None, None, 0);
         if field.extremals[k].is_none() {
             let (ev, n) = self.evidence(k, &self.evidence_laws(), &diagonal);
@@ -83,28 +80,11 @@ impl EnvelopeProblem {
             }
             evidence = Some(ev);
         }
-        let (mut losses, mut loss_plays) = (Vec::new(), 0);
-        if field.loss_cells.binary_search(&k).is_ok() {
-            let value = field.extremals[k].expect("loss cells are captured").value;
-            losses = laws
-                .iter()
-                .map(|l| {
-                    loss_plays += 2;
-                    Some(LawLoss::new(
-                        value,
-                        self.play(k, [l.as_str(), "optimal"], Some(self.options.shoot)),
-                        self.play(k, ["optimal", l.as_str()], Some(self.options.shoot)),
-                    ))
-                })
-                .collect();
-        }
         CellPlays {
             laws: diagonal,
             evidence,
             cold,
-            losses,
             plays,
-            loss_plays,
         }
     }
 }

@@ -4,7 +4,10 @@
 use serde::Serialize;
 
 use super::{solve, EnvelopeSolution};
-use super::{COLD_BRANCH_BUDGET, MAX_AXIS, MAX_CELLS, MAX_LAWS, MAX_VERIFY};
+use super::{
+    BOUNDARY_BRANCH_BUDGET, BOUNDARY_BUDGET, COLD_BRANCH_BUDGET, MAX_AXIS, MAX_CELLS, MAX_LAWS,
+    MAX_VERIFY,
+};
 use crate::error::{finite, positive, Error};
 use crate::model::Standard;
 use crate::registry;
@@ -97,8 +100,8 @@ pub struct EnvelopeOptions {
     pub verify_samples: usize,
     /// Captured starts at which each law's losses against the optimal opponent are played
     /// ([`super::LawLoss`]): drawn as the verification's subsample (same seed and stream,
-    /// so the first `verify_samples` of them are the verified ones where the captured
-    /// cells agree), from the cells the Value field captures.
+    /// so the first `verify_samples` of them are the verified ones), from the captured
+    /// starts of the assembled envelope ([`super::play_losses`]).
     pub loss_samples: usize,
     /// Continuation spreads only from extremals with T <= max_time + late_margin, s: the
     /// cells beyond are `late` or `not_captured` in the slice and need no extremal of
@@ -145,6 +148,9 @@ pub struct EnvelopeProblem {
     pub(super) cold: Shooter,
     /// The warm solver (no verification; folds counted separately).
     pub(super) warm: Shooter,
+    /// The cold solver of the cells next to the front where continuation failed (the
+    /// budgets at most [`BOUNDARY_BUDGET`] and [`BOUNDARY_BRANCH_BUDGET`]).
+    pub(super) boundary: Shooter,
 }
 
 impl EnvelopeProblem {
@@ -256,6 +262,12 @@ impl EnvelopeProblem {
         w.folds = false;
         w.deadline = None;
         let warm = Shooter::new(model.clone(), params.capture_radius, w)?;
+        let b = ShootOptions {
+            budget: options.shoot.budget.min(BOUNDARY_BUDGET),
+            branch_budget: options.shoot.branch_budget.min(BOUNDARY_BRANCH_BUDGET),
+            ..options.shoot
+        };
+        let boundary = Shooter::new(model.clone(), params.capture_radius, b)?;
         Ok(EnvelopeProblem {
             params,
             pursuer,
@@ -267,6 +279,7 @@ impl EnvelopeProblem {
             model,
             cold,
             warm,
+            boundary,
         })
     }
 

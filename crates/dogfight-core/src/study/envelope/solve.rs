@@ -1,10 +1,10 @@
 //! The envelope from its two parts: the Value field ([`EnvelopeProblem::value_field`]) and
 //! the plays per cell ([`EnvelopeProblem::cell_plays`]), assembled into classes
-//! ([`assemble`]).
+//! ([`assemble`]), and the losses at a subsample of the captured starts ([`play_losses`]).
 
 use std::time::Instant;
 
-use super::{Cell, CellPlays, Class, EnvelopeProblem, EnvelopeSolution, ValueField};
+use super::{play_losses, Cell, CellPlays, Class, EnvelopeProblem, EnvelopeSolution, ValueField};
 use crate::solve::shoot::SADDLE_RULE;
 use crate::study::map;
 
@@ -17,11 +17,13 @@ pub fn solve(p: &EnvelopeProblem) -> EnvelopeSolution {
     let secs = clock.elapsed().as_secs_f64();
     let mut s = assemble(p, &field, plays);
     s.timings.plays = secs;
+    play_losses(p, &mut s);
     s
 }
 
 /// The envelope from the Value field and every cell's plays, in cell order (computed in
-/// one run or read back from the journals of shards: the result is the same).
+/// one run or read back from the journals of shards: the result is the same), without
+/// the losses ([`play_losses`] plays them).
 pub fn assemble(
     p: &EnvelopeProblem,
     field: &ValueField,
@@ -35,7 +37,6 @@ pub fn assemble(
         .map(|(k, cp)| {
             let (x, y) = p.position(k);
             work.plays += cp.plays;
-            work.loss_plays += cp.loss_plays;
             let mut reason = field.reasons[k].clone();
             let mut extremal = field.extremals[k];
             if let Some(c) = &cp.cold {
@@ -72,8 +73,7 @@ pub fn assemble(
                 }
                 _ => None,
             };
-            let mut losses = cp.losses;
-            losses.resize(p.options.laws.len(), None);
+            let losses = vec![None; p.options.laws.len()];
             Cell {
                 x,
                 y,

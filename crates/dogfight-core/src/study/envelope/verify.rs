@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 
+use super::attempt::OptimalPlay;
 use super::{Class, EnvelopeProblem, EnvelopeSolution, LANDING_TOL, PLAY_TOL, SAME_TOL};
 use crate::game::TerminalParams;
 use crate::geom::wrap_angle;
@@ -142,8 +143,12 @@ pub(super) fn draw(mut pool: Vec<usize>, count: usize, seed: u64) -> Vec<usize> 
 
 /// Verifies the envelope at the subsample of [`EnvelopeOptions::verify_samples`](super::EnvelopeOptions::verify_samples) captured
 /// starts (module docs). With `plays` false the plays are skipped (their fields `None`).
+/// The plays' `optimal` is the losses' opponent ([`super::play_losses`]), started from the
+/// cell's extremal; where the pseudo law's losses were played at the cell, its two plays
+/// are theirs.
 pub fn verify(p: &EnvelopeProblem, s: &EnvelopeSolution, plays: bool) -> Verification {
     let cells = subsample(s, p.options.verify_samples, p.options.seed);
+    let pseudo = p.options.laws.iter().position(|l| l == "pseudo");
     let checks = map(&cells, |&k| {
         let e = s.cells[k]
             .extremal
@@ -172,11 +177,18 @@ pub fn verify(p: &EnvelopeProblem, s: &EnvelopeSolution, plays: bool) -> Verific
         let cold_same = cold.as_ref().is_ok_and(|c| {
             c.folds.is_none_or(|f| f == 0) && same_unknowns(&c.unknowns(), &e.unknowns())
         });
+        let seed = OptimalPlay::Opponent(Some(&e));
+        // The pseudo law's plays against the optimal opponent are its losses' where they
+        // were played (the same plays: the same setup of `optimal`).
+        let played = pseudo.and_then(|l| s.cells[k].losses.get(l).copied().flatten());
         let (optimal, pseudo_pursuer, pseudo_evader) = if plays {
             (
-                p.play(k, ["optimal", "optimal"], None),
-                p.play(k, ["pseudo", "optimal"], None),
-                p.play(k, ["optimal", "pseudo"], None),
+                p.play(k, ["optimal", "optimal"], seed),
+                played.map_or_else(
+                    || p.play(k, ["pseudo", "optimal"], seed),
+                    |l| l.pursuer_time,
+                ),
+                played.map_or_else(|| p.play(k, ["optimal", "pseudo"], seed), |l| l.evader_time),
             )
         } else {
             (None, None, None)
