@@ -60,8 +60,8 @@ def envelope(
     """``dogfight envelope`` without the files: keys ``x``, ``y`` (the axes), flat per-cell
     arrays in the order of envelope.csv (x fastest) ``cell_x``, ``cell_y``, ``class``,
     ``value``, ``folds``, ``s`` (N, 7), ``method``, ``wave``, ``reason``, ``capturing_law``,
-    ``law_times`` (N, len(laws)), ``losses`` (N, len(laws), 4: pursuer_loss, evader_loss,
-    pursuer_time, evader_time), ``vectogram`` (Eq. 6-95); ``laws``; ``summary`` (the text of
+    ``law_times`` (N, len(laws)), ``losses`` (N, len(laws), 6: pursuer_loss, evader_loss,
+    pursuer_time, evader_time, pursuer_fallback, evader_fallback), ``vectogram`` (Eq. 6-95); ``laws``; ``summary`` (the text of
     summary.json)."""
 
 class EnvBatch:

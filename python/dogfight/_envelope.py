@@ -15,7 +15,14 @@ from ._results import _Table
 Scenario = Union[str, "os.PathLike[str]", Mapping[str, Any]]
 
 #: Each law's losses against the optimal opponent, columns ``NAME_LAW`` of envelope.csv.
-LOSS_COLUMNS = ("pursuer_loss", "evader_loss", "pursuer_time", "evader_time")
+LOSS_COLUMNS = (
+    "pursuer_loss",
+    "evader_loss",
+    "pursuer_time",
+    "evader_time",
+    "pursuer_fallback",
+    "evader_fallback",
+)
 
 #: The classes of a start, in the order of ``summary.json``.
 CLASS_NAMES = ("captured", "late", "inside", "not_captured", "undetermined")
@@ -48,8 +55,11 @@ class Envelope(_Table):
     - at the cells of the loss subsample (NaN elsewhere), each law's losses against the
       optimal opponent: ``self["pursuer_loss_NAME"]`` (t_P - Value: the law pursuing the
       optimal evader, NaN where it did not capture within max_time), ``evader_loss_NAME``
-      (Value - t_E: the optimal pursuer against the law evading), and the capture times
-      ``pursuer_time_NAME``, ``evader_time_NAME``.
+      (Value - t_E: the optimal pursuer against the law evading), the capture times
+      ``pursuer_time_NAME``, ``evader_time_NAME``, and the share of the optimal side's
+      updates that fell back to the pseudo law (no extremal found from the state) in each
+      play, ``pursuer_fallback_NAME``, ``evader_fallback_NAME``: where it is not 0 the
+      opponent was not optimal throughout.
 
     ``summary`` is ``summary.json`` as a dict (class shares, methods, gaps, the
     verification; ``timings`` the only part that depends on the machine). ``columns()``,
@@ -108,7 +118,7 @@ class Envelope(_Table):
     def columns(self) -> Dict[str, np.ndarray]:
         """The columns of ``envelope.csv``: ``x, y, class, value, folds, s1..s7, method``,
         then ``wave, reason, capturing_law``, ``law_NAME`` per law, ``vectogram``,
-        ``vectogram_minus_value``, and per law the four loss columns; a row per start, x fastest. Missing numbers are NaN
+        ``vectogram_minus_value``, and per law the six loss columns; a row per start, x fastest. Missing numbers are NaN
         (``folds`` and ``wave`` as floats for that), missing text "" ."""
         out: Dict[str, np.ndarray] = {}
         for k, v in self._flat.items():

@@ -115,7 +115,7 @@ fn result<'py>(
     let ext = |c: &Cell| c.extremal;
     let mut terminal = Vec::with_capacity(7 * n);
     let mut laws = Vec::with_capacity(l * n);
-    let mut losses = Vec::with_capacity(4 * l * n);
+    let mut losses = Vec::with_capacity(6 * l * n);
     for c in &s.cells {
         match ext(c) {
             Some(e) => terminal.extend(e.terminal),
@@ -129,6 +129,8 @@ fn result<'py>(
                 opt(x.and_then(|x| x.evader_loss)),
                 opt(x.and_then(|x| x.pursuer_time)),
                 opt(x.and_then(|x| x.evader_time)),
+                opt(x.map(|x| x.pursuer_fallback)),
+                opt(x.map(|x| x.evader_fallback)),
             ]);
         }
     }
@@ -185,7 +187,7 @@ fn result<'py>(
             ),
             ("laws", PyList::new(py, &s.laws)?.into_any()),
             ("law_times", array(py, laws, &[n, l])?),
-            ("losses", array(py, losses, &[n, l, 4])?),
+            ("losses", array(py, losses, &[n, l, 6])?),
             (
                 "vectogram",
                 PyArray1::from_vec(py, floats(&|c| opt(c.vectogram))).into_any(),

@@ -373,6 +373,9 @@ fn no_law_beats_the_optimal_opponent_at_the_loss_subsample() {
             }
             let d = l.evader_loss.expect("the optimal pursuer captures");
             assert!(d >= -envelope::PLAY_TOL, "cell {k}: evader gains {d}");
+            for share in [l.pursuer_fallback, l.evader_fallback] {
+                assert!((0.0..=1.0).contains(&share), "cell {k}: {share}");
+            }
         }
     }
     for c in s.cells.iter().filter(|c| c.class != Class::Captured) {

@@ -305,7 +305,9 @@ fn num(v: Option<f64>) -> String {
 /// elsewhere: `pursuer_loss_NAME` (t_P - Value, the law pursuing the optimal evader; empty
 /// where sampled but not captured within max_time: see `pursuer_time_NAME`) and
 /// `evader_loss_NAME` (Value - t_E, the optimal pursuer against the law evading), and the
-/// capture times behind them, `pursuer_time_NAME` and `evader_time_NAME`.
+/// capture times behind them, `pursuer_time_NAME` and `evader_time_NAME`, and the share of
+/// the optimal side's updates that fell back to the pseudo law in each play,
+/// `pursuer_fallback_NAME` and `evader_fallback_NAME` ([`LawLoss::pursuer_fallback`]).
 pub fn csv_header(s: &EnvelopeSolution) -> Vec<String> {
     let mut h: Vec<String> = [
         "x",
@@ -332,7 +334,7 @@ pub fn csv_header(s: &EnvelopeSolution) -> Vec<String> {
     h.push("vectogram".into());
     h.push("vectogram_minus_value".into());
     for l in &s.laws {
-        for c in ["pursuer_loss", "evader_loss", "pursuer_time", "evader_time"] {
+        for c in LOSS_COLUMNS {
             h.push(format!("{c}_{l}"));
         }
     }
@@ -371,6 +373,8 @@ fn csv_row(c: &Cell) -> Vec<String> {
         r.push(num(l.and_then(|l| l.evader_loss)));
         r.push(num(l.and_then(|l| l.pursuer_time)));
         r.push(num(l.and_then(|l| l.evader_time)));
+        r.push(num(l.map(|l| l.pursuer_fallback)));
+        r.push(num(l.map(|l| l.evader_fallback)));
     }
     r
 }
@@ -385,6 +389,16 @@ pub fn write_csv<W: Write>(w: W, s: &EnvelopeSolution) -> Result<(), csv::Error>
     out.flush()?;
     Ok(())
 }
+
+/// The per-law loss columns of the CSV, each followed by `_NAME`.
+pub const LOSS_COLUMNS: [&str; 6] = [
+    "pursuer_loss",
+    "evader_loss",
+    "pursuer_time",
+    "evader_time",
+    "pursuer_fallback",
+    "evader_fallback",
+];
 
 /// `summary.json` of a finished run: [`summary`] with the run's timings (threads, the
 /// Value field's and the plays' seconds, thread-seconds of warm and cold attempts found and
@@ -487,10 +501,33 @@ pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Val
                 let min = v.iter().copied().reduce(f64::min);
                 json!({ "captured": n, "mean": mean, "min": min, "max": max })
             };
+            let clean = |f: fn(&LawLoss) -> Option<f64>, side: fn(&LawLoss) -> f64| -> Vec<f64> {
+                sampled
+                    .iter()
+                    .filter_map(|&k| s.cells[k].losses[l].as_ref())
+                    .filter(|x| side(x) == 0.0)
+                    .filter_map(f)
+                    .collect()
+            };
+            let fell_back = |side: fn(&LawLoss) -> f64| {
+                sampled
+                    .iter()
+                    .filter_map(|&k| s.cells[k].losses[l].as_ref())
+                    .filter(|x| side(x) > 0.0)
+                    .count()
+            };
             json!({
                 "law": name,
                 "pursuer_loss": stats(of(|x| x.pursuer_loss)),
                 "evader_loss": stats(of(|x| x.evader_loss)),
+                "opponent_fell_back": {
+                    "as_pursuer": fell_back(|x| x.pursuer_fallback),
+                    "as_evader": fell_back(|x| x.evader_fallback),
+                },
+                "without_fallback": {
+                    "pursuer_loss": stats(clean(|x| x.pursuer_loss, |x| x.pursuer_fallback)),
+                    "evader_loss": stats(clean(|x| x.evader_loss, |x| x.evader_fallback)),
+                },
             })
         })
         .collect();
@@ -515,6 +552,7 @@ pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Val
             "cells": sampled,
             "pursuer_loss": "t_P - Value: the law pursuing the optimal evader (captured counts the plays that captured within max_time)",
             "evader_loss": "Value - t_E: the optimal pursuer against the law evading",
+            "opponent_fell_back": "plays in which the optimal side fell back to the pseudo law at some update (no extremal found from the state); without_fallback: the losses of the other plays, where the opponent was optimal throughout",
             "laws": losses,
         },
         "late_margin": o.late_margin,

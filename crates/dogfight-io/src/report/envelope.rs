@@ -253,12 +253,23 @@ pub fn section(e: &EnvelopeStudy) -> Section {
             ),
             _ => "none captured".to_string(),
         };
+        let fell = |side: fn(&dogfight_core::study::envelope::LawLoss) -> f64| {
+            s.cells
+                .iter()
+                .filter_map(|c| c.losses.get(l).copied().flatten())
+                .filter(|x| side(x) > 0.0)
+                .count()
+        };
         lines.push(format!(
             "- **{name} against the optimal opponent** at {} sampled captured starts: as \
-             pursuer it loses t_P - Value = {}; as evader, Value - t_E = {}.",
+             pursuer it loses t_P - Value = {}; as evader, Value - t_E = {}. The optimal \
+             side fell back to the pseudo law (no extremal found from the state) in {} of \
+             the plays as pursuer and {} as evader.",
             pl.len(),
             stat(&pl),
-            stat(&el)
+            stat(&el),
+            fell(|x| x.pursuer_fallback),
+            fell(|x| x.evader_fallback)
         ));
     }
     if !s.cells.iter().any(|c| c.losses.iter().any(Option::is_some)) {

@@ -223,6 +223,59 @@ impl EnvelopeProblem {
             .filter(|t| *t <= self.max_time)
     }
 
+    /// Plays `law` against the optimal opponent of [`OptimalPlay::Opponent`] from cell `k`
+    /// (`law` pursuing with `as_pursuer`): the capture time within max_time and the share of
+    /// the optimal side's updates that fell back.
+    pub(super) fn play_optimal(
+        &self,
+        k: usize,
+        law: &str,
+        as_pursuer: bool,
+        seed: Option<&CellExtremal>,
+    ) -> (Option<f64>, f64) {
+        let opts = EngageOptions {
+            max_time: self.max_time,
+            ..self.options.play
+        };
+        let Ok(ep) = EngageProblem::from_states(
+            self.model.clone(),
+            self.states(k),
+            self.params.capture_radius,
+            opts,
+        ) else {
+            return (None, 0.0);
+        };
+        let mut o = self.opponent(seed);
+        let Ok(mut other) = registry::standard_law(law, "law") else {
+            return (None, 0.0);
+        };
+        let sol = if as_pursuer {
+            engage::simulate(&ep, other.as_mut(), &mut o)
+        } else {
+            engage::simulate(&ep, &mut o, other.as_mut())
+        };
+        let st = o.stats;
+        let updates = st.chord + st.newton + st.fallback;
+        let share = if updates == 0 {
+            0.0
+        } else {
+            st.fallback as f64 / updates as f64
+        };
+        (sol.capture_time.filter(|t| *t <= self.max_time), share)
+    }
+
+    /// The optimal opponent of [`OptimalPlay::Opponent`].
+    fn opponent(&self, seed: Option<&CellExtremal>) -> Optimal {
+        let o = Optimal::with_options(opponent_shoot(&self.options.shoot)).with_retry(ColdRetry {
+            options: Some(evidence_shoot(&self.options.shoot)),
+            ..ColdRetry::default()
+        });
+        match seed {
+            Some(e) => o.with_guess(e.unknowns()),
+            None => o,
+        }
+    }
+
     /// The vectogram Value from cell `k` (Eq. 6-95 with F = k_D V^2 C_Lmax, Eq. 7-6).
     pub(super) fn vectogram_value(&self, k: usize) -> Option<f64> {
         let [xp, xe] = self.states(k);

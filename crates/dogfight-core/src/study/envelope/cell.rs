@@ -167,16 +167,29 @@ pub struct LawLoss {
     /// The evader's loss V - t_E, s: how much sooner the law is caught as evader (at least
     /// 0 at a saddle point); `None` where the optimal pursuer did not capture it.
     pub evader_loss: Option<f64>,
+    /// The share of the optimal evader's updates that fell back to the pseudo law in the
+    /// play of the law as pursuer (no extremal found from the state: an opponent off the
+    /// optimal path can take the game there); where it is not 0 the evader was not optimal
+    /// throughout, and a negative pursuer loss is the fallback's, not a gap in the Value.
+    pub pursuer_fallback: f64,
+    /// The share of the optimal pursuer's updates that fell back, in the play of the law as
+    /// evader.
+    pub evader_fallback: f64,
 }
 
 impl LawLoss {
-    /// The losses from the two capture times at Value `value`.
-    pub fn new(value: f64, pursuer_time: Option<f64>, evader_time: Option<f64>) -> Self {
+    /// The losses at Value `value` from the play of the law as pursuer (its capture time
+    /// and the optimal evader's fallback share) and as evader.
+    pub fn new(value: f64, as_pursuer: (Option<f64>, f64), as_evader: (Option<f64>, f64)) -> Self {
+        let (pursuer_time, pursuer_fallback) = as_pursuer;
+        let (evader_time, evader_fallback) = as_evader;
         LawLoss {
             pursuer_time,
             evader_time,
             pursuer_loss: pursuer_time.map(|t| t - value),
             evader_loss: evader_time.map(|t| value - t),
+            pursuer_fallback,
+            evader_fallback,
         }
     }
 }

@@ -8,7 +8,6 @@
 
 use std::time::Instant;
 
-use super::attempt::OptimalPlay;
 use super::verify::subsample;
 use super::{EnvelopeProblem, EnvelopeSolution, LawLoss};
 use crate::study::map;
@@ -35,13 +34,7 @@ pub fn play_losses(p: &EnvelopeProblem, s: &mut EnvelopeSolution) {
     let sol = &*s;
     let times = map(&items, |&(k, l, as_pursuer)| {
         let e = sol.cells[k].extremal.expect("loss cells are captured");
-        let law = laws[l].as_str();
-        let pair = if as_pursuer {
-            [law, "optimal"]
-        } else {
-            ["optimal", law]
-        };
-        p.play(k, pair, OptimalPlay::Opponent(Some(&e)))
+        p.play_optimal(k, &laws[l], as_pursuer, Some(&e))
     });
     let mut times = times.chunks_exact(2);
     for &k in &cells {
