@@ -553,7 +553,7 @@ fn fly<M: Model<N>, const N: usize>(
         );
         drop(events);
         (sol.min_range, sol.min_range_time) = (approach.min_range, approach.min_time);
-        if let Some(h) = approach.last_h {
+        if let Some(h) = approach.next_h {
             ode_opts.h_init = Some(h);
         }
         match result {

@@ -10,10 +10,11 @@
 //! as [`crate::solve::engage::simulate`] integrates it: the same events (capture
 //! |r_E - r_P| = R, Eq. 2-13, and the domain limits), located inside the interval by the
 //! integrator's event location, the same least-range tracking (the zero of dr/dt inside a
-//! step), the same update grid t_k = min(k dt, max_time) and the same first step size carried
-//! from the previous interval. Stepping with the controls a pair of feedback laws chooses at
-//! each update therefore reproduces `simulate` bit for bit until `simulate` would declare an
-//! escape (the stepper has no escape rule: a caller that wants one decides it itself).
+//! step), the same update grid t_k = min(k dt, max_time) and the same first step (the step
+//! size the controller proposed at the end of the previous interval). Stepping with the
+//! controls a pair of feedback laws chooses at each update therefore reproduces `simulate`
+//! bit for bit until `simulate` would declare an escape (the stepper has no escape rule: a
+//! caller that wants one decides it itself).
 
 use crate::geom::dot;
 use crate::model::Model;
@@ -271,7 +272,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             &mut on_step,
         );
         (self.min_range, self.min_range_time) = (approach.min_range, approach.min_time);
-        if let Some(h) = approach.last_h {
+        if let Some(h) = approach.next_h {
             self.ode.h_init = Some(h);
         }
         match result {
@@ -314,15 +315,21 @@ pub(crate) fn range<const N: usize>(y: &Pair<N>) -> f64 {
 
 /// The closest approach over the accepted steps of the integration of an interval: the least
 /// range at the steps' ends and, where r . v turns from negative to non-negative inside a
-/// step, at its located zero; and the last step's length, for the next interval's first step.
+/// step, at its located zero; and the integrator's proposal for the step after the last one,
+/// for the next interval's first step.
 pub(crate) struct Approach<'a, M> {
     model: &'a M,
     /// The least range so far, ft.
     pub(crate) min_range: f64,
     /// When it was reached, s.
     pub(crate) min_time: f64,
-    /// The length of the last accepted step, s.
-    pub(crate) last_h: Option<f64>,
+    /// The step-size controller's proposal after the last accepted step, s: the next
+    /// interval's first step. Not the last step's length, which is mostly the short remainder
+    /// that lands on the update time: carried over, it made every 0.1 s interval take two
+    /// steps (a short one, then the remainder) where the controller proposed ~0.4 s, twice
+    /// the work of the one step that passes the same error test (0.1 s intervals of
+    /// the vector environment's benchmark engagement: 2.02 -> 1.01 steps per interval).
+    pub(crate) next_h: Option<f64>,
     /// r . v at the end of the last step, the start of the next (computed once per point).
     last_rv: Option<(f64, f64)>,
 }
@@ -334,7 +341,7 @@ impl<'a, M> Approach<'a, M> {
             model,
             min_range,
             min_time,
-            last_h: None,
+            next_h: None,
             last_rv: None,
         }
     }
@@ -367,6 +374,6 @@ impl<'a, M> Approach<'a, M> {
         if rb < self.min_range {
             (self.min_range, self.min_time) = (rb, s.t());
         }
-        self.last_h = Some((s.t() - s.t_prev()).abs());
+        self.next_h = Some(s.solver().h_next().abs());
     }
 }
