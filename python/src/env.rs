@@ -285,9 +285,8 @@ impl Config {
         };
         let y = st.states();
         let (i, j) = (me.index(), 1 - me.index());
-        let m = &self.model;
-        let own = m.kinematics(me, &y[i]);
-        let opp = m.kinematics(Player::BOTH[j], &y[j]);
+        let kin = st.kinematics();
+        let (own, opp) = (&kin[i], &kin[j]);
         let (s, c) = y[i][5].sin_cos();
         let frame = |a: [f64; 3]| [c * a[0] + s * a[1], c * a[1] - s * a[0], a[2]];
         let dr = frame([

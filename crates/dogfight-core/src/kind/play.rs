@@ -82,6 +82,7 @@ pub fn play(
                 opponent: &y[1 - i],
                 model,
                 capture_radius,
+                kinematics: None,
             };
             let law: &mut dyn Strategy<Vectogram, 6> =
                 if i == 0 { &mut *pursuer } else { &mut *evader };

@@ -28,8 +28,8 @@ use crate::model::{Control, Flight, Model};
 use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
 use crate::pair::Pair as Named;
 use crate::quartic::time_to_go;
-use crate::solve::limits::{capture_margin, domain_margins, Limits};
-use crate::solve::stepper::{range, Approach};
+use crate::solve::limits::{domain_margins, Limits};
+use crate::solve::stepper::{range, Approach, Watch};
 use crate::solve::Solved;
 use crate::strategy::{Diagnostics, Observation, Strategy};
 use crate::Player;
@@ -320,6 +320,7 @@ fn observe<'a, M: Model<N>, const N: usize>(
         opponent: &y[1 - i],
         model: m,
         capture_radius,
+        kinematics: None,
     }
 }
 
@@ -344,32 +345,6 @@ impl<M: Model<N>, const N: usize> OdeSystem<Pair<N>> for Flyer<'_, '_, M, N> {
                     self.model.dynamics(who, &y[i], &u)
                 }
             };
-        }
-    }
-}
-
-enum Watch<'a, M> {
-    /// (|r|^2 - R^2) / R^2 ([`capture_margin`]; every model's state starts with the
-    /// position).
-    Capture { r2: f64 },
-    Domain {
-        model: &'a M,
-        who: Player,
-        which: usize,
-        limits: Limits,
-    },
-}
-
-impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, M> {
-    fn value(&mut self, _t: f64, y: &Pair<N>) -> f64 {
-        match self {
-            Watch::Capture { r2 } => capture_margin(&y[0], &y[1], *r2),
-            Watch::Domain {
-                model,
-                who,
-                which,
-                limits,
-            } => domain_margins(*model, *who, &y[who.index()], limits)[*which],
         }
     }
 }
@@ -487,17 +462,7 @@ fn fly<M: Model<N>, const N: usize>(
         return sol;
     }
 
-    let mut watches: Vec<Watch<'_, M>> = vec![Watch::Capture { r2 }];
-    for who in Player::BOTH {
-        for which in 0..3 {
-            watches.push(Watch::Domain {
-                model: m,
-                who,
-                which,
-                limits: opts.limits,
-            });
-        }
-    }
+    let mut watches = Watch::all(m, r2, opts.limits);
     let mut ode_opts = opts.ode;
     let n_updates = (opts.max_time / opts.dt).ceil() as u64;
     let mut t = 0.0;

@@ -16,11 +16,11 @@
 //! bit for bit until `simulate` would declare an escape (the stepper has no escape rule: a
 //! caller that wants one decides it itself).
 
-use crate::geom::dot;
-use crate::model::Model;
+use crate::geom::{dot, sub};
+use crate::model::{Kinematics, Model};
 use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
 use crate::solve::engage::{EngageProblem, Outcome};
-use crate::solve::limits::{domain_margins, Limits, LIMIT_FIELDS};
+use crate::solve::limits::{capture_margin, domain_margins, Limits, LIMIT_FIELDS};
 use crate::strategy::{Decision, Observation, Strategy};
 use crate::Player;
 
@@ -84,45 +84,52 @@ impl<M: Model<N>, const N: usize> OdeSystem<Pair<N>> for Held<'_, M, N> {
     }
 }
 
-/// The values of the events of an interval at one (t, y): index 0 capture, then the three
-/// domain margins of each player. Computed once per point for all seven events (the
-/// integrator asks each event in turn at the same point, and the domain margins go
-/// through [`Model::flight`]).
-struct Margins<'a, M, const N: usize> {
-    model: &'a M,
-    r2: f64,
-    limits: Limits,
-    at: core::cell::Cell<Option<(f64, Pair<N>)>>,
-    values: core::cell::Cell<[f64; 7]>,
+/// One event of an interval: index 0 the capture sphere, then the three domain margins of
+/// each player ([`Watch::all`]). Each event computes its own value: the capture margin from
+/// the positions alone (no trigonometry) and a domain margin from [`Model::flight`], so
+/// computing one value costs less than checking whether a point was seen before.
+pub(crate) enum Watch<'a, M> {
+    /// (|r|^2 - R^2) / R^2 ([`capture_margin`]; every model's state starts with the
+    /// position).
+    Capture { r2: f64 },
+    /// [`domain_margins`] of `who`, margin `which`.
+    Domain {
+        model: &'a M,
+        who: Player,
+        which: usize,
+        limits: Limits,
+    },
 }
 
-impl<M: Model<N>, const N: usize> Margins<'_, M, N> {
-    #[inline]
-    fn value(&self, which: usize, t: f64, y: &Pair<N>) -> f64 {
-        if self.at.get() != Some((t, *y)) {
-            let r = crate::model::relative_position(&y[0], &y[1]);
-            let mut v = [dot(&r, &r) / self.r2 - 1.0; 7];
-            for who in Player::BOTH {
-                let m = domain_margins(self.model, who, &y[who.index()], &self.limits);
-                v[1 + 3 * who.index()..4 + 3 * who.index()].copy_from_slice(&m);
-            }
-            self.values.set(v);
-            self.at.set(Some((t, *y)));
-        }
-        self.values.get()[which]
+impl<'a, M> Watch<'a, M> {
+    /// The seven events of an engagement with R^2 = `r2` and `limits`, in the order of
+    /// [`StopReason::Event`]'s index: capture, then the pursuer's and the evader's margins
+    /// ([`LIMIT_FIELDS`]).
+    pub(crate) fn all(model: &'a M, r2: f64, limits: Limits) -> [Watch<'a, M>; 7] {
+        core::array::from_fn(|k| match k {
+            0 => Watch::Capture { r2 },
+            _ => Watch::Domain {
+                model,
+                who: Player::BOTH[(k - 1) / 3],
+                which: (k - 1) % 3,
+                limits,
+            },
+        })
     }
 }
 
-/// Event `which` of [`Margins`].
-struct Watch<'m, 'a, M, const N: usize> {
-    margins: &'m Margins<'a, M, N>,
-    which: usize,
-}
-
-impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, '_, M, N> {
+impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, M> {
     #[inline]
-    fn value(&mut self, t: f64, y: &Pair<N>) -> f64 {
-        self.margins.value(self.which, t, y)
+    fn value(&mut self, _t: f64, y: &Pair<N>) -> f64 {
+        match self {
+            Watch::Capture { r2 } => capture_margin(&y[0], &y[1], *r2),
+            Watch::Domain {
+                model,
+                who,
+                which,
+                limits,
+            } => domain_margins(*model, *who, &y[who.index()], limits)[*which],
+        }
     }
 }
 
@@ -140,6 +147,9 @@ pub struct Stepper<M, const N: usize> {
     capture_time: Option<f64>,
     started_inside: bool,
     end: Option<End>,
+    /// Both aircraft's kinematics at `y` (computed once per state: the closest-approach
+    /// test, the laws' observations and the callers all use them).
+    kinematics: [Kinematics; 2],
 }
 
 impl<M: Model<N>, const N: usize> Stepper<M, N> {
@@ -148,6 +158,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
     pub fn new(problem: EngageProblem<M, N>) -> Self {
         let y = *problem.initial();
         let opts = *problem.options();
+        let kinematics = kinematics_of(problem.model(), &y);
         let r0 = range(&y);
         let inside = r0 <= problem.capture_radius();
         Stepper {
@@ -161,6 +172,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             capture_time: inside.then_some(0.0),
             started_inside: inside,
             end: inside.then_some(End::Captured),
+            kinematics,
             problem,
         }
     }
@@ -178,6 +190,12 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
     /// `[x_P, x_E]` now.
     pub fn states(&self) -> &Pair<N> {
         &self.y
+    }
+
+    /// The pursuer's and the evader's [`Model::kinematics`] now (kept with the state: no
+    /// trigonometry on a call).
+    pub fn kinematics(&self) -> &[Kinematics; 2] {
+        &self.kinematics
     }
 
     /// Control intervals stepped so far.
@@ -220,6 +238,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             opponent: &self.y[1 - i],
             model: self.problem.model(),
             capture_radius: self.problem.capture_radius(),
+            kinematics: Some(self.kinematics),
         }
     }
 
@@ -241,22 +260,14 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
         let big_r = self.problem.capture_radius();
         self.updates += 1;
         let t_next = (self.updates as f64 * opts.dt).min(opts.max_time);
-        let margins = Margins {
-            model,
-            r2: big_r * big_r,
-            limits: opts.limits,
-            at: core::cell::Cell::new(None),
-            values: core::cell::Cell::new([0.0; 7]),
-        };
-        let mut watches: [Watch<'_, '_, M, N>; 7] = core::array::from_fn(|which| Watch {
-            margins: &margins,
-            which,
-        });
+        let mut watches = Watch::all(model, big_r * big_r, opts.limits);
         let mut events: [&mut dyn EventFn<Pair<N>>; 7] = {
             let [a, b, c, d, e, f, g] = &mut watches;
             [a, b, c, d, e, f, g]
         };
         let mut approach = Approach::new(model, self.min_range, self.min_range_time);
+        // r . v at the interval's start: the end of the last interval's last step.
+        approach.last_rv = Some((self.t, range_rate_numerator(&self.kinematics)));
         let mut on_step = |s: &mut StepView<'_, Pair<N>, Held<'_, M, N>>| approach.on_step(s);
         let mut sys = Held {
             model,
@@ -279,6 +290,12 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             Ok(out) => {
                 self.t = out.t;
                 self.y = out.y;
+                // The last step handed to the tracker ends at `out` (integrate's contract:
+                // at t_next, or at the located event it stops at).
+                self.kinematics = match approach.last_kinematics {
+                    Some((t, k)) if t == out.t => k,
+                    _ => kinematics_of(model, &out.y),
+                };
                 match out.stop {
                     StopReason::Event { index: 0 } => {
                         self.capture_time = Some(out.t);
@@ -331,7 +348,23 @@ pub(crate) struct Approach<'a, M> {
     /// the vector environment's benchmark engagement: 2.02 -> 1.01 steps per interval).
     pub(crate) next_h: Option<f64>,
     /// r . v at the end of the last step, the start of the next (computed once per point).
-    last_rv: Option<(f64, f64)>,
+    pub(crate) last_rv: Option<(f64, f64)>,
+    /// The time of the end of the last step and both aircraft's kinematics there (the
+    /// pursuer's, the evader's), from which its r . v came.
+    pub(crate) last_kinematics: Option<(f64, [Kinematics; 2])>,
+}
+
+/// Both aircraft's [`Model::kinematics`] in the pair `y`.
+#[inline]
+fn kinematics_of<M: Model<N>, const N: usize>(model: &M, y: &Pair<N>) -> [Kinematics; 2] {
+    Player::BOTH.map(|who| model.kinematics(who, &y[who.index()]))
+}
+
+/// r . v of the relative position and velocity (Eqs 6-73, 6-74) of both aircraft's
+/// kinematics `k`: the same values as [`crate::model::relative`] of their states.
+#[inline]
+fn range_rate_numerator(k: &[Kinematics; 2]) -> f64 {
+    dot(&sub(&k[1].pos, &k[0].pos), &sub(&k[1].vel, &k[0].vel))
 }
 
 impl<'a, M> Approach<'a, M> {
@@ -343,6 +376,7 @@ impl<'a, M> Approach<'a, M> {
             min_time,
             next_h: None,
             last_rv: None,
+            last_kinematics: None,
         }
     }
 
@@ -353,16 +387,15 @@ impl<'a, M> Approach<'a, M> {
         F: OdeSystem<Pair<N>>,
     {
         let model = self.model;
-        let rv = |_t: f64, y: &Pair<N>| {
-            let (r, v) = crate::model::relative(model, &y[0], &y[1]);
-            dot(&r, &v)
-        };
+        let rv = |_t: f64, y: &Pair<N>| range_rate_numerator(&kinematics_of(model, y));
         let ga = match self.last_rv {
             Some((t, g)) if t == s.t_prev() => g,
             _ => rv(s.t_prev(), s.y_prev()),
         };
-        let gb = rv(s.t(), s.y());
+        let kb = kinematics_of(model, s.y());
+        let gb = range_rate_numerator(&kb);
         self.last_rv = Some((s.t(), gb));
+        self.last_kinematics = Some((s.t(), kb));
         if ga < 0.0 && gb >= 0.0 {
             let (tr, yr) = s.locate_root(rv, s.t_prev(), ga, s.t(), gb);
             let rr = range(&yr);

@@ -16,7 +16,8 @@ pub mod pseudo;
 pub mod pure_pursuit;
 pub mod vectogram;
 
-use crate::model::Model;
+use crate::geom::sub;
+use crate::model::{Kinematics, Model};
 use crate::quartic::Roots;
 use crate::Player;
 
@@ -35,6 +36,11 @@ pub struct Observation<'a, M, const N: usize> {
     pub model: &'a M,
     /// Capture radius R, ft.
     pub capture_radius: f64,
+    /// The pursuer's and the evader's [`Model::kinematics`] at these states, when the caller
+    /// has them already (the stepper computes them for its closest-approach test at the end
+    /// of every interval), or `None`: [`Observation::relative`] then computes them. Same
+    /// values either way.
+    pub kinematics: Option<[Kinematics; 2]>,
 }
 
 impl<M: Model<N>, const N: usize> Observation<'_, M, N> {
@@ -48,8 +54,13 @@ impl<M: Model<N>, const N: usize> Observation<'_, M, N> {
 
     /// Relative position r = r_E - r_P and velocity v = v_E - v_P (Eqs 6-73, 6-74).
     pub fn relative(&self) -> ([f64; 3], [f64; 3]) {
-        let (p, e) = self.states();
-        crate::model::relative(self.model, p, e)
+        match &self.kinematics {
+            Some([p, e]) => (sub(&e.pos, &p.pos), sub(&e.vel, &p.vel)),
+            None => {
+                let (p, e) = self.states();
+                crate::model::relative(self.model, p, e)
+            }
+        }
     }
 }
 

@@ -58,6 +58,7 @@ pub fn observe<'a, M: Model<6>>(
         opponent: &x[1 - i],
         model,
         capture_radius: R,
+        kinematics: None,
     }
 }
 

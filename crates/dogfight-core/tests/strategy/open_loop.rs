@@ -42,6 +42,7 @@ fn replay_returns_the_paths_controls_at_the_paths_times() {
             opponent: &x[1 - i],
             model: &m,
             capture_radius: super::R,
+            kinematics: None,
         };
         replay.decide(&obs).control
     };

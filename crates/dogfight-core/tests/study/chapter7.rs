@@ -253,6 +253,7 @@ fn run_2_as_printed_starts_on_the_smallest_positive_root() {
         opponent: &x[0],
         model: &m,
         capture_radius: params.capture_radius,
+        kinematics: None,
     };
     let want = { law }.decide(&obs).control;
     assert_eq!(first.controls[1], Control::from(want));
