@@ -402,6 +402,10 @@ impl<S: OdeState> Dop853<S> {
     /// Creates the integrator at `(t0, y0)` heading for `t_end` (either direction;
     /// `t_end == t0` is allowed and gives an immediately finished solver). Evaluates
     /// `f(t0, y0)` (and once more for the initial-step heuristic, see the type docs).
+    // Always inlined: returned through a `Result`, the solver (3.5 KB of stage buffers for
+    // the two-aircraft state) was built in one frame and copied into the caller's, once per
+    // control interval of an engagement (callgrind: -6 % instructions of a vector-env step).
+    #[inline(always)]
     pub fn new<F: OdeSystem<S>>(
         sys: &mut F,
         t0: f64,
