@@ -243,3 +243,67 @@ fn bad_duration_ranges_are_refused_naming_the_field() {
     .to_string();
     assert!(e.starts_with("durations.min:"), "{e}");
 }
+
+/// The engagement of the vector environment's benchmark (python/bench/bench.py `FIXED`).
+const BENCH_START: [[f64; 6]; 2] = [
+    [0.0, 0.0, 0.0, 1000.0, 0.0, 0.0],
+    [40000.0, 3000.0, 0.0, 950.0, 0.0, 0.3],
+];
+
+/// An interval starts from the step the controller proposed at the end of the last one, so a
+/// 0.1 s interval takes one step where the controller allows longer ones (carrying the last
+/// step's length, mostly the short remainder that lands on the update time, took two), and
+/// the motion stays as accurate: the same engagement at 1000 times tighter tolerances ends
+/// within 1e-8 ft and ft/s. The kept kinematics are the model's at every update.
+#[test]
+fn an_interval_takes_one_step_where_the_controller_allows_and_stays_accurate() {
+    let m = Standard::new(&GameParams::default());
+    let fly = |rtol: f64| {
+        let opts = EngageOptions {
+            dt: 0.1,
+            max_time: 30.0,
+            ode: dogfight_core::ode::Options {
+                rtol,
+                atol: rtol * 1e-2,
+                ..Default::default()
+            },
+            ..EngageOptions::default()
+        };
+        let problem = EngageProblem::from_states(m.clone(), BENCH_START, 1000.0, opts).unwrap();
+        let mut laws = [
+            standard_law("pseudo", "pursuer").unwrap(),
+            standard_law("pseudo", "evader").unwrap(),
+        ];
+        let mut s = Stepper::new(problem);
+        while s.end().is_none() {
+            let want = Player::BOTH.map(|w| m.kinematics(w, &s.states()[w.index()]));
+            assert_eq!(s.kinematics(), &want, "t = {}", s.t());
+            let [p, e] = &mut laws;
+            let u = [
+                s.decide(p.as_mut(), Player::Pursuer).control,
+                s.decide(e.as_mut(), Player::Evader).control,
+            ];
+            s.step(u);
+        }
+        s
+    };
+    let s = fly(1e-10);
+    assert_eq!(s.end(), Some(&End::Timeout));
+    let w = s.work();
+    // The first interval climbs from Hairer's initial step (a few steps); then one each.
+    assert!(
+        w.n_accepted <= s.updates() as usize + 8,
+        "{} steps for {} intervals",
+        w.n_accepted,
+        s.updates()
+    );
+    assert_eq!(w.n_rejected, 0);
+    let fine = fly(1e-13);
+    assert!(fine.work().n_accepted > w.n_accepted);
+    for i in 0..2 {
+        for k in 0..4 {
+            let d = (s.states()[i][k] - fine.states()[i][k]).abs();
+            assert!(d < 1e-8, "player {i} component {k}: {d:e}");
+        }
+    }
+}

@@ -18,7 +18,7 @@
 
 use crate::geom::{dot, sub};
 use crate::model::{Kinematics, Model};
-use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
+use crate::ode::{self, EventFn, OdeSystem, Stats, StepView, StopReason};
 use crate::solve::engage::{EngageProblem, Outcome};
 use crate::solve::limits::{capture_margin, domain_margins, Limits, LIMIT_FIELDS};
 use crate::strategy::{Decision, Observation, Strategy};
@@ -150,6 +150,8 @@ pub struct Stepper<M, const N: usize> {
     /// Both aircraft's kinematics at `y` (computed once per state: the closest-approach
     /// test, the laws' observations and the callers all use them).
     kinematics: [Kinematics; 2],
+    /// The integrator's work so far.
+    work: Stats,
 }
 
 impl<M: Model<N>, const N: usize> Stepper<M, N> {
@@ -173,6 +175,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             started_inside: inside,
             end: inside.then_some(End::Captured),
             kinematics,
+            work: Stats::default(),
             problem,
         }
     }
@@ -196,6 +199,12 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
     /// trigonometry on a call).
     pub fn kinematics(&self) -> &[Kinematics; 2] {
         &self.kinematics
+    }
+
+    /// The integrator's work so far, summed over the intervals that completed (right-hand
+    /// side evaluations, accepted and rejected steps).
+    pub fn work(&self) -> Stats {
+        self.work
     }
 
     /// Control intervals stepped so far.
@@ -288,6 +297,9 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
         }
         match result {
             Ok(out) => {
+                self.work.n_rhs += out.stats.n_rhs;
+                self.work.n_accepted += out.stats.n_accepted;
+                self.work.n_rejected += out.stats.n_rejected;
                 self.t = out.t;
                 self.y = out.y;
                 // The last step handed to the tracker ends at `out` (integrate's contract:
