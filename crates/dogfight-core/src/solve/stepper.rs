@@ -10,16 +10,17 @@
 //! as [`crate::solve::engage::simulate`] integrates it: the same events (capture
 //! |r_E - r_P| = R, Eq. 2-13, and the domain limits), located inside the interval by the
 //! integrator's event location, the same least-range tracking (the zero of dr/dt inside a
-//! step), the same update grid t_k = min(k dt, max_time) and the same first step size carried
-//! from the previous interval. Stepping with the controls a pair of feedback laws chooses at
-//! each update therefore reproduces `simulate` bit for bit until `simulate` would declare an
-//! escape (the stepper has no escape rule: a caller that wants one decides it itself).
+//! step), the same update grid t_k = min(k dt, max_time) and the same first step (the step
+//! size the controller proposed at the end of the previous interval). Stepping with the
+//! controls a pair of feedback laws chooses at each update therefore reproduces `simulate`
+//! bit for bit until `simulate` would declare an escape (the stepper has no escape rule: a
+//! caller that wants one decides it itself).
 
-use crate::geom::dot;
-use crate::model::Model;
-use crate::ode::{self, EventFn, OdeSystem, StepView, StopReason};
+use crate::geom::{dot, sub};
+use crate::model::{Kinematics, Model};
+use crate::ode::{self, EventFn, OdeSystem, Stats, StepView, StopReason};
 use crate::solve::engage::{EngageProblem, Outcome};
-use crate::solve::limits::{domain_margins, Limits, LIMIT_FIELDS};
+use crate::solve::limits::{capture_margin, domain_margins, Limits, LIMIT_FIELDS};
 use crate::strategy::{Decision, Observation, Strategy};
 use crate::Player;
 
@@ -83,45 +84,52 @@ impl<M: Model<N>, const N: usize> OdeSystem<Pair<N>> for Held<'_, M, N> {
     }
 }
 
-/// The values of the events of an interval at one (t, y): index 0 capture, then the three
-/// domain margins of each player. Computed once per point for all seven events (the
-/// integrator asks each event in turn at the same point, and the domain margins go
-/// through [`Model::flight`]).
-struct Margins<'a, M, const N: usize> {
-    model: &'a M,
-    r2: f64,
-    limits: Limits,
-    at: core::cell::Cell<Option<(f64, Pair<N>)>>,
-    values: core::cell::Cell<[f64; 7]>,
+/// One event of an interval: index 0 the capture sphere, then the three domain margins of
+/// each player ([`Watch::all`]). Each event computes its own value: the capture margin from
+/// the positions alone (no trigonometry) and a domain margin from [`Model::flight`], so
+/// computing one value costs less than checking whether a point was seen before.
+pub(crate) enum Watch<'a, M> {
+    /// (|r|^2 - R^2) / R^2 ([`capture_margin`]; every model's state starts with the
+    /// position).
+    Capture { r2: f64 },
+    /// [`domain_margins`] of `who`, margin `which`.
+    Domain {
+        model: &'a M,
+        who: Player,
+        which: usize,
+        limits: Limits,
+    },
 }
 
-impl<M: Model<N>, const N: usize> Margins<'_, M, N> {
-    #[inline]
-    fn value(&self, which: usize, t: f64, y: &Pair<N>) -> f64 {
-        if self.at.get() != Some((t, *y)) {
-            let r = crate::model::relative_position(&y[0], &y[1]);
-            let mut v = [dot(&r, &r) / self.r2 - 1.0; 7];
-            for who in Player::BOTH {
-                let m = domain_margins(self.model, who, &y[who.index()], &self.limits);
-                v[1 + 3 * who.index()..4 + 3 * who.index()].copy_from_slice(&m);
-            }
-            self.values.set(v);
-            self.at.set(Some((t, *y)));
-        }
-        self.values.get()[which]
+impl<'a, M> Watch<'a, M> {
+    /// The seven events of an engagement with R^2 = `r2` and `limits`, in the order of
+    /// [`StopReason::Event`]'s index: capture, then the pursuer's and the evader's margins
+    /// ([`LIMIT_FIELDS`]).
+    pub(crate) fn all(model: &'a M, r2: f64, limits: Limits) -> [Watch<'a, M>; 7] {
+        core::array::from_fn(|k| match k {
+            0 => Watch::Capture { r2 },
+            _ => Watch::Domain {
+                model,
+                who: Player::BOTH[(k - 1) / 3],
+                which: (k - 1) % 3,
+                limits,
+            },
+        })
     }
 }
 
-/// Event `which` of [`Margins`].
-struct Watch<'m, 'a, M, const N: usize> {
-    margins: &'m Margins<'a, M, N>,
-    which: usize,
-}
-
-impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, '_, M, N> {
+impl<M: Model<N>, const N: usize> EventFn<Pair<N>> for Watch<'_, M> {
     #[inline]
-    fn value(&mut self, t: f64, y: &Pair<N>) -> f64 {
-        self.margins.value(self.which, t, y)
+    fn value(&mut self, _t: f64, y: &Pair<N>) -> f64 {
+        match self {
+            Watch::Capture { r2 } => capture_margin(&y[0], &y[1], *r2),
+            Watch::Domain {
+                model,
+                who,
+                which,
+                limits,
+            } => domain_margins(*model, *who, &y[who.index()], limits)[*which],
+        }
     }
 }
 
@@ -139,6 +147,11 @@ pub struct Stepper<M, const N: usize> {
     capture_time: Option<f64>,
     started_inside: bool,
     end: Option<End>,
+    /// Both aircraft's kinematics at `y` (computed once per state: the closest-approach
+    /// test, the laws' observations and the callers all use them).
+    kinematics: [Kinematics; 2],
+    /// The integrator's work so far.
+    work: Stats,
 }
 
 impl<M: Model<N>, const N: usize> Stepper<M, N> {
@@ -147,6 +160,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
     pub fn new(problem: EngageProblem<M, N>) -> Self {
         let y = *problem.initial();
         let opts = *problem.options();
+        let kinematics = kinematics_of(problem.model(), &y);
         let r0 = range(&y);
         let inside = r0 <= problem.capture_radius();
         Stepper {
@@ -160,6 +174,8 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             capture_time: inside.then_some(0.0),
             started_inside: inside,
             end: inside.then_some(End::Captured),
+            kinematics,
+            work: Stats::default(),
             problem,
         }
     }
@@ -177,6 +193,18 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
     /// `[x_P, x_E]` now.
     pub fn states(&self) -> &Pair<N> {
         &self.y
+    }
+
+    /// The pursuer's and the evader's [`Model::kinematics`] now (kept with the state: no
+    /// trigonometry on a call).
+    pub fn kinematics(&self) -> &[Kinematics; 2] {
+        &self.kinematics
+    }
+
+    /// The integrator's work so far, summed over the intervals that completed (right-hand
+    /// side evaluations, accepted and rejected steps).
+    pub fn work(&self) -> Stats {
+        self.work
     }
 
     /// Control intervals stepped so far.
@@ -219,6 +247,7 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             opponent: &self.y[1 - i],
             model: self.problem.model(),
             capture_radius: self.problem.capture_radius(),
+            kinematics: Some(self.kinematics),
         }
     }
 
@@ -240,22 +269,14 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
         let big_r = self.problem.capture_radius();
         self.updates += 1;
         let t_next = (self.updates as f64 * opts.dt).min(opts.max_time);
-        let margins = Margins {
-            model,
-            r2: big_r * big_r,
-            limits: opts.limits,
-            at: core::cell::Cell::new(None),
-            values: core::cell::Cell::new([0.0; 7]),
-        };
-        let mut watches: [Watch<'_, '_, M, N>; 7] = core::array::from_fn(|which| Watch {
-            margins: &margins,
-            which,
-        });
+        let mut watches = Watch::all(model, big_r * big_r, opts.limits);
         let mut events: [&mut dyn EventFn<Pair<N>>; 7] = {
             let [a, b, c, d, e, f, g] = &mut watches;
             [a, b, c, d, e, f, g]
         };
         let mut approach = Approach::new(model, self.min_range, self.min_range_time);
+        // r . v at the interval's start: the end of the last interval's last step.
+        approach.last_rv = Some((self.t, range_rate_numerator(&self.kinematics)));
         let mut on_step = |s: &mut StepView<'_, Pair<N>, Held<'_, M, N>>| approach.on_step(s);
         let mut sys = Held {
             model,
@@ -271,13 +292,22 @@ impl<M: Model<N>, const N: usize> Stepper<M, N> {
             &mut on_step,
         );
         (self.min_range, self.min_range_time) = (approach.min_range, approach.min_time);
-        if let Some(h) = approach.last_h {
+        if let Some(h) = approach.next_h {
             self.ode.h_init = Some(h);
         }
         match result {
             Ok(out) => {
+                self.work.n_rhs += out.stats.n_rhs;
+                self.work.n_accepted += out.stats.n_accepted;
+                self.work.n_rejected += out.stats.n_rejected;
                 self.t = out.t;
                 self.y = out.y;
+                // The last step handed to the tracker ends at `out` (integrate's contract:
+                // at t_next, or at the located event it stops at).
+                self.kinematics = match approach.last_kinematics {
+                    Some((t, k)) if t == out.t => k,
+                    _ => kinematics_of(model, &out.y),
+                };
                 match out.stop {
                     StopReason::Event { index: 0 } => {
                         self.capture_time = Some(out.t);
@@ -314,17 +344,39 @@ pub(crate) fn range<const N: usize>(y: &Pair<N>) -> f64 {
 
 /// The closest approach over the accepted steps of the integration of an interval: the least
 /// range at the steps' ends and, where r . v turns from negative to non-negative inside a
-/// step, at its located zero; and the last step's length, for the next interval's first step.
+/// step, at its located zero; and the integrator's proposal for the step after the last one,
+/// for the next interval's first step.
 pub(crate) struct Approach<'a, M> {
     model: &'a M,
     /// The least range so far, ft.
     pub(crate) min_range: f64,
     /// When it was reached, s.
     pub(crate) min_time: f64,
-    /// The length of the last accepted step, s.
-    pub(crate) last_h: Option<f64>,
+    /// The step-size controller's proposal after the last accepted step, s: the next
+    /// interval's first step. Not the last step's length, which is mostly the short remainder
+    /// that lands on the update time: carried over, it made every 0.1 s interval take two
+    /// steps (a short one, then the remainder) where the controller proposed ~0.4 s, twice
+    /// the work of the one step that passes the same error test (0.1 s intervals of
+    /// the vector environment's benchmark engagement: 2.02 -> 1.01 steps per interval).
+    pub(crate) next_h: Option<f64>,
     /// r . v at the end of the last step, the start of the next (computed once per point).
-    last_rv: Option<(f64, f64)>,
+    pub(crate) last_rv: Option<(f64, f64)>,
+    /// The time of the end of the last step and both aircraft's kinematics there (the
+    /// pursuer's, the evader's), from which its r . v came.
+    pub(crate) last_kinematics: Option<(f64, [Kinematics; 2])>,
+}
+
+/// Both aircraft's [`Model::kinematics`] in the pair `y`.
+#[inline]
+fn kinematics_of<M: Model<N>, const N: usize>(model: &M, y: &Pair<N>) -> [Kinematics; 2] {
+    Player::BOTH.map(|who| model.kinematics(who, &y[who.index()]))
+}
+
+/// r . v of the relative position and velocity (Eqs 6-73, 6-74) of both aircraft's
+/// kinematics `k`: the same values as [`crate::model::relative`] of their states.
+#[inline]
+fn range_rate_numerator(k: &[Kinematics; 2]) -> f64 {
+    dot(&sub(&k[1].pos, &k[0].pos), &sub(&k[1].vel, &k[0].vel))
 }
 
 impl<'a, M> Approach<'a, M> {
@@ -334,8 +386,9 @@ impl<'a, M> Approach<'a, M> {
             model,
             min_range,
             min_time,
-            last_h: None,
+            next_h: None,
             last_rv: None,
+            last_kinematics: None,
         }
     }
 
@@ -346,16 +399,15 @@ impl<'a, M> Approach<'a, M> {
         F: OdeSystem<Pair<N>>,
     {
         let model = self.model;
-        let rv = |_t: f64, y: &Pair<N>| {
-            let (r, v) = crate::model::relative(model, &y[0], &y[1]);
-            dot(&r, &v)
-        };
+        let rv = |_t: f64, y: &Pair<N>| range_rate_numerator(&kinematics_of(model, y));
         let ga = match self.last_rv {
             Some((t, g)) if t == s.t_prev() => g,
             _ => rv(s.t_prev(), s.y_prev()),
         };
-        let gb = rv(s.t(), s.y());
+        let kb = kinematics_of(model, s.y());
+        let gb = range_rate_numerator(&kb);
         self.last_rv = Some((s.t(), gb));
+        self.last_kinematics = Some((s.t(), kb));
         if ga < 0.0 && gb >= 0.0 {
             let (tr, yr) = s.locate_root(rv, s.t_prev(), ga, s.t(), gb);
             let rr = range(&yr);
@@ -367,6 +419,6 @@ impl<'a, M> Approach<'a, M> {
         if rb < self.min_range {
             (self.min_range, self.min_time) = (rb, s.t());
         }
-        self.last_h = Some((s.t() - s.t_prev()).abs());
+        self.next_h = Some(s.solver().h_next().abs());
     }
 }
