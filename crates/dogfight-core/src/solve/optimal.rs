@@ -9,10 +9,16 @@
 //! do not reach the residual [`crate::solve::shoot::ShootOptions::accept`] in
 //! [`Optimal::CHORD_STEPS`] steps does it fall back to Newton from the shifted guess and then
 //! to the cold solve. Where every attempt fails the update uses the Ch. VII pseudo-optimal
-//! law under the validity rule (`pseudo-valid`) and flags the decision as a fallback; the
-//! cold solve is then retried only after [`ColdRetry::interval`] s (warm attempts from the
-//! last extremal at every update), with the interval growing by [`ColdRetry::growth`] after
-//! each retry that fails too and the retries bounded by [`ColdRetry::options`].
+//! law under the validity rule (`pseudo-valid`) and flags the decision as a fallback. By
+//! default the following updates still make their warm attempts from the last extremal,
+//! and the cold solve is allowed again only once no update has failed for
+//! [`Optimal::COLD_RETRY`] s. Under [`Optimal::with_retry`] ([`ColdRetry`]) the law flies the
+//! fallback without solving until a retry time that backs off after each failed try, and
+//! its later cold solves run within a smaller budget: the cost of an engagement spent where
+//! no extremal is found is bounded.
+//!
+//! [`Optimal::with_guess`] starts the first update from a known extremal (an envelope's)
+//! instead of the cold solve.
 
 use crate::model::{Lift, Standard};
 use crate::solve::shoot::{shifted, Extremal, ShootOptions, Shooter, NX};
