@@ -382,3 +382,91 @@ fn no_law_beats_the_optimal_opponent_at_the_loss_subsample() {
         assert!(c.losses.iter().all(Option::is_none));
     }
 }
+
+#[test]
+fn seeds_are_cold_solved_only_where_the_pseudo_flight_captures() {
+    use dogfight_core::registry;
+    use dogfight_core::solve::engage::{simulate, EngageOptions, EngageProblem};
+    // The thesis's aircraft head-on, every cell a lattice seed (stride 1): ahead of the
+    // pursuer the vectogram says capture within max_time where the pseudo flight does not.
+    let p = EnvelopeProblem::new(
+        GameParams::default(),
+        PursuerStart {
+            v: 1200.0,
+            gamma: 0.0,
+        },
+        EvaderStart {
+            v: 1100.0,
+            gamma: 0.0,
+            chi: std::f64::consts::PI,
+            dz: 0.0,
+        },
+        Axis {
+            min: 20000.0,
+            max: 30000.0,
+            n: 5,
+        },
+        Axis {
+            min: -4000.0,
+            max: 4000.0,
+            n: 5,
+        },
+        12.0,
+        EnvelopeOptions {
+            seed_stride: 1,
+            late_margin: 0.0,
+            laws: vec![],
+            ..options()
+        },
+    )
+    .unwrap();
+    let field = p.value_field();
+    let pseudo_captures = |k: usize| {
+        let opts = EngageOptions {
+            max_time: p.max_time() + p.options().late_margin,
+            ..p.options().play
+        };
+        let ep = EngageProblem::from_states(
+            p.model().clone(),
+            p.states(k),
+            p.params().capture_radius,
+            opts,
+        )
+        .unwrap();
+        let mut a = registry::standard_law(envelope::SEED_FLIGHT[0], "p").unwrap();
+        let mut b = registry::standard_law(envelope::SEED_FLIGHT[1], "e").unwrap();
+        simulate(&ep, a.as_mut(), b.as_mut())
+            .capture_time
+            .is_some_and(|t| t <= p.max_time() + p.options().late_margin)
+    };
+    let (mut seeded, mut skipped) = (0, 0);
+    for k in 0..p.cells() {
+        if field.inside[k] || !field.vectogram[k].is_some_and(|t| t <= p.max_time()) {
+            continue;
+        }
+        // with stride 1 every such cell is a lattice seed: cold-solved iff the flight
+        // captures (or reached by the front first: then it has a warm extremal)
+        let warm = field.extremals[k].is_some_and(|e| e.method != envelope::CellMethod::Seed);
+        if pseudo_captures(k) {
+            seeded += 1;
+            assert!(
+                field.cold_tried[k],
+                "cell {k}: a seed whose flight captures"
+            );
+        } else if !warm {
+            skipped += 1;
+            assert!(
+                !field.cold_tried[k] || field.extremals[k].is_none(),
+                "cell {k}"
+            );
+            assert!(
+                field.extremals[k].is_none_or(|e| e.method != envelope::CellMethod::Seed),
+                "cell {k}: seeded without a capturing flight"
+            );
+        }
+    }
+    assert!(
+        seeded > 0 && skipped > 0,
+        "seeded {seeded}, skipped {skipped}"
+    );
+}

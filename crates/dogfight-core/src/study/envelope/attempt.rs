@@ -185,8 +185,19 @@ impl EnvelopeProblem {
     /// Plays `[pursuer, evader]` laws from cell `k` until capture or max_time, with the
     /// `optimal` law set up as `optimal` says.
     pub(super) fn play(&self, k: usize, laws: [&str; 2], optimal: OptimalPlay) -> Option<f64> {
+        self.play_until(k, laws, optimal, self.max_time)
+    }
+
+    /// [`EnvelopeProblem::play`] until capture or `horizon` s.
+    pub(super) fn play_until(
+        &self,
+        k: usize,
+        laws: [&str; 2],
+        optimal: OptimalPlay,
+        horizon: f64,
+    ) -> Option<f64> {
         let opts = EngageOptions {
-            max_time: self.max_time,
+            max_time: horizon,
             ..self.options.play
         };
         let ep = EngageProblem::from_states(
@@ -220,7 +231,7 @@ impl EnvelopeProblem {
         let mut e = law(laws[1], "evader")?;
         engage::simulate(&ep, p.as_mut(), e.as_mut())
             .capture_time
-            .filter(|t| *t <= self.max_time)
+            .filter(|t| *t <= horizon)
     }
 
     /// Plays `law` against the optimal opponent of [`OptimalPlay::Opponent`] from cell `k`
@@ -299,11 +310,13 @@ impl EnvelopeProblem {
         let mut plays = 0;
         let mut escapes = Vec::new();
         let mut capturing = None;
-        // Evader laws, cheapest first: the comparison laws, then optimal.
+        // Evader laws, cheapest first: the pursuer's own (its play is the diagonal's, made
+        // already), then the other comparison laws, then optimal.
         for p in set {
             let mut worst = 0.0f64;
             let mut escaped_by = None;
-            for e in set {
+            let own = set.iter().filter(|e| *e == p);
+            for e in own.chain(set.iter().filter(|e| *e != p)) {
                 let t = match (p == e, self.options.laws.iter().position(|l| l == p)) {
                     (true, Some(l)) => diagonal[l],
                     _ => {

@@ -113,7 +113,7 @@ pub struct Evidence {
     /// capture time among them, s.
     pub capturing: Option<(String, f64)>,
     /// For each pursuer law played, the first evader law that kept it from capturing
-    /// within max_time (None: it captured against all).
+    /// within max_time (None: it captured against all), the pursuer's own law tried first.
     pub escapes: Vec<(String, Option<String>)>,
 }
 

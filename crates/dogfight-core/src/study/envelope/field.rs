@@ -5,10 +5,14 @@
 
 use std::time::Instant;
 
-use super::attempt::Attempt;
+use super::attempt::{Attempt, OptimalPlay};
 use super::verify::same_unknowns;
 use super::{CellExtremal, CellMethod, EnvelopeProblem, Timings, Work};
 use crate::study::map;
+
+/// The flight a seed is played before its cold solve (pursuer, evader): Ch. VII's
+/// pseudo-optimal law on both sides, the first of the cold solve's guess flights.
+pub const SEED_FLIGHT: [&str; 2] = ["pseudo", "pseudo"];
 
 /// The Value field of an envelope.
 #[derive(Debug, Clone, PartialEq)]
@@ -92,13 +96,25 @@ impl EnvelopeProblem {
         let mut nearest: Vec<f64> = vec![f64::INFINITY; n];
         let mut wave = 0usize;
 
-        // Seeds: the lattice where the vectogram Value says capture within max_time.
+        // Seeds: the lattice where the vectogram Value says capture within max_time ...
         let li = EnvelopeProblem::lattice(p.x.n, p.options.seed_stride);
         let lj = EnvelopeProblem::lattice(p.y.n, p.options.seed_stride);
         let seeds: Vec<usize> = lj
             .iter()
             .flat_map(|&j| li.iter().map(move |&i| j * p.x.n + i))
             .filter(|&k| !inside[k] && vectogram[k].is_some_and(|t| t <= p.max_time))
+            .collect();
+        // ... and where the pseudo law on both sides captures within the horizon of
+        // continuation (max_time + late_margin).
+        let horizon = p.max_time + p.options.late_margin;
+        let flights = map(&seeds, |&k| {
+            p.play_until(k, SEED_FLIGHT, OptimalPlay::Registry, horizon)
+                .is_some()
+        });
+        let seeds: Vec<usize> = seeds
+            .iter()
+            .zip(flights)
+            .filter_map(|(&k, captures)| captures.then_some(k))
             .collect();
         let mut cold = seeds;
         let mut method = CellMethod::Seed;

@@ -17,7 +17,12 @@
 //! 1. **Seeds.** The cold solve ([`Shooter::search`], as [`Shooter::solve`]) at the cells of
 //!    a coarse lattice, every [`EnvelopeOptions::seed_stride`]-th index of each axis counted
 //!    from both ends (so the lattice is mirror-symmetric), where the vectogram Value is at
-//!    most max_time (a failed cold solve costs a hundred successful warm ones).
+//!    most max_time and the pseudo law on both sides ([`SEED_FLIGHT`], the first of the
+//!    cold solve's guess flights) captures within max_time + late_margin. A failed cold
+//!    solve costs a hundred successful warm ones, and where the vectogram says capture but
+//!    the pseudo flight does not capture, the seeds' cold solves fail nearly always (on
+//!    the thesis head-on slice all of them: BENCHMARKS.md); a start the front does not
+//!    reach is then classed by play, as any other.
 //! 2. **Warm waves.** Every unsolved cell next to (8-neighbourhood) a cell solved in the
 //!    previous wave is solved from its solved neighbours, in a fixed order: Newton from the
 //!    neighbour's (S, T), then natural continuation in the target along the straight line
@@ -41,7 +46,8 @@
 //!    ([`crate::solve::engage`]): each pursuer law of [`EnvelopeOptions::laws`] (and
 //!    `optimal`) against each evader law of the same set; a pursuer law captures when it
 //!    captures within `max_time` against every evader law (the evader's best law among
-//!    them). Where some law captures and no cold solve was made yet, the cold solve is made
+//!    them; the pursuer's own law is tried first, its play being the diagonal's). Where
+//!    some law captures and no cold solve was made yet, the cold solve is made
 //!    (method `cold_after_play`; it does not spread: the plays of a cell depend only on the
 //!    field and the cell, so they can be sharded and journaled).
 //! 5. **Losses** ([`play_losses`]), once the classes are known: at a seeded subsample of the
@@ -96,7 +102,7 @@ mod verify;
 pub use cell::{
     Cell, CellExtremal, CellMethod, Class, EnvelopeSolution, Evidence, LawLoss, Timings, Work,
 };
-pub use field::ValueField;
+pub use field::{ValueField, SEED_FLIGHT};
 pub use losses::{loss_cells, play_losses};
 pub use plays::{CellPlays, ColdAfterPlay};
 pub use problem::{Axis, EnvelopeOptions, EnvelopeProblem, EvaderStart, PursuerStart};
