@@ -43,3 +43,25 @@ pub fn assert_bad_input(args: &[&str], needle: &str) {
     assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
     assert!(o.stdout.is_empty(), "{args:?}: printed to stdout on error");
 }
+
+/// The path as text.
+pub fn s(p: &std::path::Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// Asserts a clean failure with `code`: one line on stderr containing `needle`, no panic.
+pub fn assert_fails(o: &Output, code: i32, needle: &str) {
+    let err = stderr(o);
+    assert_eq!(o.status.code(), Some(code), "exit {:?}: {err}", o.status);
+    assert!(!err.contains("panicked"), "panicked: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err}");
+    assert!(err.len() <= 320, "too long ({}): {err}", err.len());
+    assert!(err.contains(needle), "'{err}' lacks '{needle}'");
+}
+
+/// Writes `text` to `dir/name`.
+pub fn write(dir: &std::path::Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
