@@ -8,7 +8,7 @@
 //! Deterministic: a fixed seed, and `DOGFIGHT_FUZZ_CASES` cases (default 24, a few seconds);
 //! a longer run: `DOGFIGHT_FUZZ_CASES=2000 cargo test --release -p dogfight-cli --test
 //! fuzz_cli`. Cases it finds become regression tests (the `found_*` tests below and
-//! `tests/harden.rs`).
+//! `tests/harden.rs`, `tests/harden_messages.rs`).
 
 mod common;
 

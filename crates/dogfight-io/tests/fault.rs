@@ -5,7 +5,7 @@
 //! with one line naming the file; then a plain run either redoes the sweep or is refused
 //! without touching anything, and `--resume` on a disk with room gives the files of an
 //! uninterrupted run byte for byte. The same through the binary, with real failed writes, is
-//! in dogfight-cli's tests/harden.rs.
+//! in dogfight-cli's tests/harden_messages.rs (d11) and tests/full_disk.rs.
 
 use std::collections::BTreeMap;
 use std::path::Path;
