@@ -299,22 +299,7 @@ fn appendix_c_text_lies_inside_each_figure_in_chromium() {
 fn envelope_text_lies_inside_each_figure_in_chromium() {
     let browser = chromium();
     let job = dogfight_io::envelope::job_from_toml(
-        r#"
-[pursuer]
-k_t = 20.0
-cl_max = 1.0
-[envelope]
-pursuer = { v = 1000.0, gamma = 0.0 }
-evader = { v = 900.0, gamma = 0.0, chi = 2.5, dz = 500.0 }
-x = { min = 6000.0, max = 18000.0, n = 4 }
-y = { min = -6000.0, max = 6000.0, n = 3 }
-max_time = 20.0
-laws = ["pseudo", "pure-pursuit"]
-play_optimal = false
-seed_stride = 3
-loss_samples = 3
-verify_samples = 0
-"#,
+        include_str!("../../dogfight-io/tests/data/envelope_small.toml"),
         "small.toml",
     )
     .unwrap();

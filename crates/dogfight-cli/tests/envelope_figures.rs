@@ -8,23 +8,13 @@ mod common;
 
 use common::{dogfight, stderr};
 
-const SCENARIO: &str = r#"
-[pursuer]
-k_t = 20.0
-cl_max = 1.0
-[envelope]
-pursuer = { v = 1000.0, gamma = 0.0 }
-evader = { v = 900.0, gamma = 0.0, chi = 2.5, dz = 500.0 }
-x = { min = 6000.0, max = 18000.0, n = 4 }
-y = { min = -6000.0, max = 6000.0, n = 3 }
-max_time = 20.0
-laws = ["pseudo", "pure-pursuit"]
-play_optimal = false
-seed_stride = 3
-loss_samples = 3
-verify_samples = 2
-verify_plays = false
-"#;
+/// The io tests' small envelope with two verified starts, their plays skipped.
+fn scenario() -> String {
+    include_str!("../../dogfight-io/tests/data/envelope_small.toml").replace(
+        "verify_samples = 0",
+        "verify_samples = 2\nverify_plays = false",
+    )
+}
 
 const STEMS: [&str; 4] = [
     "envelope",
@@ -35,7 +25,7 @@ const STEMS: [&str; 4] = [
 
 fn run(dir: &std::path::Path, threads: &str, out: &str) -> std::path::PathBuf {
     let path = dir.join("scenario.toml");
-    std::fs::write(&path, SCENARIO).unwrap();
+    std::fs::write(&path, scenario()).unwrap();
     let out = dir.join(out);
     let o = dogfight(&[
         "envelope",
@@ -200,7 +190,7 @@ fn figures_come_from_the_solution_and_not_the_threads() {
 fn parquet_flag_writes_or_says_what_is_missing() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("scenario.toml");
-    std::fs::write(&path, SCENARIO).unwrap();
+    std::fs::write(&path, scenario()).unwrap();
     let out = dir.path().join("out");
     let args = [
         "envelope",

@@ -489,10 +489,7 @@ pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Val
         .enumerate()
         .map(|(l, name)| {
             let of = |f: fn(&LawLoss) -> Option<f64>| -> Vec<f64> {
-                sampled
-                    .iter()
-                    .filter_map(|&k| s.cells[k].losses[l].as_ref().and_then(f))
-                    .collect()
+                s.law_losses(l).filter_map(f).collect()
             };
             let stats = |v: Vec<f64>| {
                 let n = v.len();
@@ -501,21 +498,15 @@ pub fn summary(job: &EnvelopeJob, s: &EnvelopeSolution, v: &Verification) -> Val
                 let min = v.iter().copied().reduce(f64::min);
                 json!({ "captured": n, "mean": mean, "min": min, "max": max })
             };
+            // The plays without (`clean`) or with a fallback of the optimal side.
             let clean = |f: fn(&LawLoss) -> Option<f64>, side: fn(&LawLoss) -> f64| -> Vec<f64> {
-                sampled
-                    .iter()
-                    .filter_map(|&k| s.cells[k].losses[l].as_ref())
+                s.law_losses(l)
                     .filter(|x| side(x) == 0.0)
                     .filter_map(f)
                     .collect()
             };
-            let fell_back = |side: fn(&LawLoss) -> f64| {
-                sampled
-                    .iter()
-                    .filter_map(|&k| s.cells[k].losses[l].as_ref())
-                    .filter(|x| side(x) > 0.0)
-                    .count()
-            };
+            let fell_back =
+                |side: fn(&LawLoss) -> f64| s.law_losses(l).filter(|x| side(x) > 0.0).count();
             json!({
                 "law": name,
                 "pursuer_loss": stats(of(|x| x.pursuer_loss)),

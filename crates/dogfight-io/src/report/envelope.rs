@@ -232,13 +232,7 @@ pub fn section(e: &EnvelopeStudy) -> Section {
     }
     for (l, name) in s.laws.iter().enumerate() {
         let of = |f: fn(&dogfight_core::study::envelope::LawLoss) -> Option<f64>| {
-            let v: Vec<Option<f64>> = s
-                .cells
-                .iter()
-                .filter_map(|c| c.losses.get(l).copied().flatten())
-                .map(|x| f(&x))
-                .collect();
-            v
+            s.law_losses(l).map(f).collect::<Vec<Option<f64>>>()
         };
         let (pl, el) = (of(|x| x.pursuer_loss), of(|x| x.evader_loss));
         if pl.is_empty() {
@@ -254,11 +248,7 @@ pub fn section(e: &EnvelopeStudy) -> Section {
             _ => "none captured".to_string(),
         };
         let fell = |side: fn(&dogfight_core::study::envelope::LawLoss) -> f64| {
-            s.cells
-                .iter()
-                .filter_map(|c| c.losses.get(l).copied().flatten())
-                .filter(|x| side(x) > 0.0)
-                .count()
+            s.law_losses(l).filter(|x| side(x) > 0.0).count()
         };
         lines.push(format!(
             "- **{name} against the optimal opponent** at {} sampled captured starts: as \
@@ -331,22 +321,8 @@ mod tests {
 
     fn small() -> EnvelopeStudy {
         let job = crate::envelope::job_from_toml(
-            r#"
-[pursuer]
-k_t = 20.0
-cl_max = 1.0
-[envelope]
-pursuer = { v = 1000.0, gamma = 0.0 }
-evader = { v = 900.0, gamma = 0.0, chi = 2.5, dz = 500.0 }
-x = { min = 6000.0, max = 18000.0, n = 4 }
-y = { min = -6000.0, max = 6000.0, n = 3 }
-max_time = 20.0
-laws = ["pseudo", "pure-pursuit"]
-play_optimal = false
-seed_stride = 3
-loss_samples = 3
-verify_samples = 2
-"#,
+            &include_str!("../../tests/data/envelope_small.toml")
+                .replace("verify_samples = 0", "verify_samples = 2"),
             "small.toml",
         )
         .unwrap();

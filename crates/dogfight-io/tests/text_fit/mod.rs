@@ -356,22 +356,7 @@ fn small_envelope() -> (
     dogfight_core::study::envelope::EnvelopeSolution,
 ) {
     let job = dogfight_io::envelope::job_from_toml(
-        r#"
-[pursuer]
-k_t = 20.0
-cl_max = 1.0
-[envelope]
-pursuer = { v = 1000.0, gamma = 0.0 }
-evader = { v = 900.0, gamma = 0.0, chi = 2.5, dz = 500.0 }
-x = { min = 6000.0, max = 18000.0, n = 4 }
-y = { min = -6000.0, max = 6000.0, n = 3 }
-max_time = 20.0
-laws = ["pseudo", "pure-pursuit"]
-play_optimal = false
-seed_stride = 3
-loss_samples = 3
-verify_samples = 0
-"#,
+        include_str!("../data/envelope_small.toml"),
         "small.toml",
     )
     .unwrap();

@@ -196,34 +196,13 @@ impl EnvelopeProblem {
         optimal: OptimalPlay,
         horizon: f64,
     ) -> Option<f64> {
-        let opts = EngageOptions {
-            max_time: horizon,
-            ..self.options.play
-        };
-        let ep = EngageProblem::from_states(
-            self.model.clone(),
-            self.states(k),
-            self.params.capture_radius,
-            opts,
-        )
-        .ok()?;
+        let ep = self.engagement(k, horizon)?;
         let law = |name: &str, field: &str| -> Option<registry::Law<Standard, 6>> {
             match (name, optimal) {
                 ("optimal", OptimalPlay::Evidence) => Some(Box::new(Optimal::with_options(
                     evidence_shoot(&self.options.shoot),
                 ))),
-                ("optimal", OptimalPlay::Opponent(seed)) => {
-                    let o = Optimal::with_options(opponent_shoot(&self.options.shoot)).with_retry(
-                        ColdRetry {
-                            options: Some(evidence_shoot(&self.options.shoot)),
-                            ..ColdRetry::default()
-                        },
-                    );
-                    Some(Box::new(match seed {
-                        Some(e) => o.with_guess(e.unknowns()),
-                        None => o,
-                    }))
-                }
+                ("optimal", OptimalPlay::Opponent(seed)) => Some(Box::new(self.opponent(seed))),
                 _ => registry::standard_law(name, field).ok(),
             }
         };
@@ -244,16 +223,7 @@ impl EnvelopeProblem {
         as_pursuer: bool,
         seed: Option<&CellExtremal>,
     ) -> (Option<f64>, f64) {
-        let opts = EngageOptions {
-            max_time: self.max_time,
-            ..self.options.play
-        };
-        let Ok(ep) = EngageProblem::from_states(
-            self.model.clone(),
-            self.states(k),
-            self.params.capture_radius,
-            opts,
-        ) else {
+        let Some(ep) = self.engagement(k, self.max_time) else {
             return (None, 0.0);
         };
         let mut o = self.opponent(seed);
@@ -273,6 +243,21 @@ impl EnvelopeProblem {
             st.fallback as f64 / updates as f64
         };
         (sol.capture_time.filter(|t| *t <= self.max_time), share)
+    }
+
+    /// The engagement from cell `k` with the envelope's play options, until `horizon` s.
+    fn engagement(&self, k: usize, horizon: f64) -> Option<EngageProblem<Standard, 6>> {
+        let opts = EngageOptions {
+            max_time: horizon,
+            ..self.options.play
+        };
+        EngageProblem::from_states(
+            self.model.clone(),
+            self.states(k),
+            self.params.capture_radius,
+            opts,
+        )
+        .ok()
     }
 
     /// The optimal opponent of [`OptimalPlay::Opponent`].

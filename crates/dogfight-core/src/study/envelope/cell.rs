@@ -282,6 +282,13 @@ impl EnvelopeSolution {
         self.count(class) as f64 / self.cells.len().max(1) as f64
     }
 
+    /// The losses of comparison law `l` at the cells of the loss subsample, in cell order.
+    pub fn law_losses(&self, l: usize) -> impl Iterator<Item = &LawLoss> + '_ {
+        self.cells
+            .iter()
+            .filter_map(move |c| c.losses.get(l).and_then(Option::as_ref))
+    }
+
     /// Number of extremals found by `method`.
     pub fn method_count(&self, method: CellMethod) -> usize {
         self.cells

@@ -179,16 +179,19 @@ pub fn verify(p: &EnvelopeProblem, s: &EnvelopeSolution, plays: bool) -> Verific
         });
         let seed = OptimalPlay::Opponent(Some(&e));
         // The pseudo law's plays against the optimal opponent are its losses' where they
-        // were played (the same plays: the same setup of `optimal`).
+        // were played (the same plays, `play_optimal`).
         let played = pseudo.and_then(|l| s.cells[k].losses.get(l).copied().flatten());
         let (optimal, pseudo_pursuer, pseudo_evader) = if plays {
             (
                 p.play(k, ["optimal", "optimal"], seed),
                 played.map_or_else(
-                    || p.play(k, ["pseudo", "optimal"], seed),
+                    || p.play_optimal(k, "pseudo", true, Some(&e)).0,
                     |l| l.pursuer_time,
                 ),
-                played.map_or_else(|| p.play(k, ["optimal", "pseudo"], seed), |l| l.evader_time),
+                played.map_or_else(
+                    || p.play_optimal(k, "pseudo", false, Some(&e)).0,
+                    |l| l.evader_time,
+                ),
             )
         } else {
             (None, None, None)
